@@ -1,0 +1,109 @@
+"""The `charcoal` command line: `charcoal textures`, `charcoal demo`.
+
+Every failure a user can cause ends with one line on stderr and a non-zero exit, never a
+traceback. Commands that need Blender import bpy only when they run.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+EXIT_USAGE = 2
+
+
+class CommandError(Exception):
+    """A user-facing failure: printed as one line, exit status 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # one line, not argparse's usage block
+        raise CommandError(message)
+
+
+def _positive_float(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    return value
+
+
+def _write_bank(out: Path, args) -> "object":
+    from ..textures import CETSpec, Gamma, PaperSpec, build_bank
+    from ..textures.bank import DEFAULT_COARSENESS, DEFAULT_DENSITIES, DEFAULT_GAMMAS
+
+    try:
+        gammas = args.gamma or list(DEFAULT_GAMMAS)
+        densities = args.density or list(DEFAULT_DENSITIES)
+        # Specs validate their parameters when made, so a bad one stops before any write.
+        specs = [
+            CETSpec(Gamma(g), d, width=args.size, height=args.size, seed=args.seed)
+            for g in gammas
+            for d in densities
+        ] + [
+            PaperSpec(coarseness=c, width=args.size, height=args.size, seed=args.seed + i)
+            for i, c in enumerate(DEFAULT_COARSENESS)
+        ]
+        return build_bank(out, specs)
+    except ValueError as error:
+        raise CommandError(str(error)) from None
+    except OSError as error:
+        raise CommandError(f"cannot write the bank to {out}: {error.strerror or error}") from None
+
+
+def _cmd_textures(args) -> int:
+    bank = _write_bank(Path(args.out), args)
+    print(
+        f"charcoal: {len(bank.entries)} textures in {bank.folder} "
+        f"({len(bank.generated)} generated, {len(bank.reused)} reused); manifest bank.json"
+    )
+    if args.contact_sheet:
+        from ..textures.contact_sheet import contact_sheet
+
+        sheet = contact_sheet(bank, Path(args.out) / "contact_sheet.png")
+        print(f"charcoal: contact sheet {sheet}")
+    return 0
+
+
+def _cmd_demo(args) -> int:
+    args.contact_sheet = True
+    return _cmd_textures(args)
+
+
+def _add_bank_options(parser):
+    parser.add_argument("--out", required=True, help="folder to write into (created if missing)")
+    parser.add_argument("--gamma", type=_positive_float, action="append", help="operator gamma (repeatable)")
+    parser.add_argument("--density", type=_positive_float, action="append", help="grain density (repeatable)")
+    parser.add_argument("--size", type=int, default=512, help="texture width and height in texels")
+    parser.add_argument("--seed", type=int, default=0, help="random seed (same seed, same bytes)")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="charcoal", description="Charcoal rendering (Majumder & Gopi 2002).")
+    commands = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    textures = commands.add_parser("textures", help="write the texture bank as PNGs + JSON manifest")
+    _add_bank_options(textures)
+    textures.add_argument("--contact-sheet", action="store_true", help="also write contact_sheet.png")
+    textures.set_defaults(run=_cmd_textures)
+    demo = commands.add_parser("demo", help="the main job on the built-in default")
+    _add_bank_options(demo)
+    demo.set_defaults(run=_cmd_demo)
+    return parser
+
+
+def main(argv=None) -> int:
+    try:
+        args = build_parser().parse_args(argv)
+        return args.run(args)
+    except CommandError as error:
+        print(f"charcoal: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except KeyboardInterrupt:
+        print("charcoal: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

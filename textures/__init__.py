@@ -1,0 +1,30 @@
+"""Pure-numpy texture engine: operators, contrast enhanced textures, paper, and the bank.
+
+Never imports bpy, so scripts and tests use it in plain Python::
+
+    from charcoal import textures
+    op = textures.Gamma(2.5)
+    image = textures.cet(op, density=1.0)        # float32 (512, 512), row 0 at v = 0
+    relief = textures.paper(coarseness=2.0)      # float32 in [1 - depth, 1], tiles
+    bank = textures.build_bank("/tmp/charcoal")  # reused when valid
+"""
+
+from .bank import Bank, BankEntry, CETSpec, PaperSpec, build_bank, default_specs, spec_from_dict
+from .cet import cet
+from .operators import (
+    OPERATOR_KINDS,
+    Gamma,
+    Identity,
+    Operator,
+    PiecewiseLinear,
+    Step,
+    operator_from_dict,
+)
+from .paper import paper
+from .png import read_png16, write_png16
+
+__all__ = [
+    "Operator", "Gamma", "PiecewiseLinear", "Step", "Identity", "OPERATOR_KINDS",
+    "operator_from_dict", "cet", "paper", "CETSpec", "PaperSpec", "Bank", "BankEntry",
+    "build_bank", "default_specs", "spec_from_dict", "read_png16", "write_png16",
+]

@@ -1,0 +1,240 @@
+"""The texture bank: the CETs and papers kept ready at run time (the paper's section 4.1).
+
+"We generate a set of contrast enhanced textures using different contrast enhancement
+operators and grain densities ... as a part of preprocessing. At run-time, we use one resident
+texture at a time." The bank is that set, written to a cache folder as 16-bit PNGs with a
+manifest (``bank.json``: each image's parameters, file and SHA-256). Building it again reuses
+every file whose parameters match and whose bytes still hash right, and regenerates the rest.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .cet import cet, check_cet_params
+from .operators import Gamma, Operator, operator_from_dict
+from .paper import check_paper_params, paper
+from .png import write_png16
+
+__all__ = ["CETSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "spec_from_dict"]
+
+MANIFEST = "bank.json"
+FORMAT_VERSION = 1  # bump when generation changes, so old caches are rebuilt
+
+
+def _params_key(params: dict) -> str:
+    return hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:8]
+
+
+@dataclass(frozen=True)
+class CETSpec:
+    """Parameters of one contrast enhanced texture (see charcoal.textures.cet)."""
+
+    operator: Operator = field(default_factory=lambda: Gamma(2.5))
+    density: float = 1.0
+    width: int = 512
+    height: int = 512
+    grain_size: float = 1.0
+    blur: float = 0.8
+    seed: int = 0
+    kind = "cet"
+
+    def __post_init__(self):
+        if not isinstance(self.operator, Operator):
+            raise ValueError(f"operator must be a charcoal.textures operator, got {self.operator!r}")
+        values = check_cet_params(self.density, self.width, self.height, self.grain_size, self.blur, self.seed)
+        for name, value in zip(("density", "width", "height", "grain_size", "blur", "seed"), values):
+            object.__setattr__(self, name, value)
+
+    def params(self) -> dict:
+        return {
+            "kind": self.kind,
+            "operator": self.operator.to_dict(),
+            "density": float(self.density),
+            "width": self.width,
+            "height": self.height,
+            "grain_size": float(self.grain_size),
+            "blur": float(self.blur),
+            "seed": self.seed,
+        }
+
+    @property
+    def name(self) -> str:
+        return f"cet_{self.operator.label}_d{self.density:g}_{_params_key(self.params())}"
+
+    def generate(self) -> np.ndarray:
+        return cet(self.operator, self.density, self.width, self.height, self.grain_size, self.blur, self.seed)
+
+
+@dataclass(frozen=True)
+class PaperSpec:
+    """Parameters of one paper texture (see charcoal.textures.paper)."""
+
+    coarseness: float = 2.0
+    light_angle: float = 135.0
+    depth: float = 0.25
+    width: int = 512
+    height: int = 512
+    seed: int = 0
+    kind = "paper"
+
+    def __post_init__(self):
+        names = ("width", "height", "coarseness", "light_angle", "depth", "seed")
+        values = check_paper_params(*(getattr(self, n) for n in names))
+        for name, value in zip(names, values):
+            object.__setattr__(self, name, value)
+
+    def params(self) -> dict:
+        return {
+            "kind": self.kind,
+            "coarseness": float(self.coarseness),
+            "light_angle": float(self.light_angle),
+            "depth": float(self.depth),
+            "width": self.width,
+            "height": self.height,
+            "seed": self.seed,
+        }
+
+    @property
+    def name(self) -> str:
+        return f"paper_c{self.coarseness:g}_{_params_key(self.params())}"
+
+    def generate(self) -> np.ndarray:
+        return paper(self.width, self.height, self.coarseness, self.light_angle, self.depth, self.seed)
+
+
+def spec_from_dict(params: dict):
+    """Inverse of ``spec.params()``."""
+    params = dict(params)
+    kind = params.pop("kind", None)
+    if kind == "cet":
+        params["operator"] = operator_from_dict(params["operator"])
+        return CETSpec(**params)
+    if kind == "paper":
+        return PaperSpec(**params)
+    raise ValueError(f"bank entry kind must be 'cet' or 'paper', got {kind!r}")
+
+
+# The paper's Figure 3 operators times a range of grain densities (Figure 4), plus three paper
+# coarsenesses from fine to coarse tooth.
+DEFAULT_GAMMAS = (1.5, 2.5, 3.5)
+DEFAULT_DENSITIES = (0.25, 0.5, 1.0, 2.0)
+DEFAULT_COARSENESS = (1.0, 2.0, 4.0)
+
+
+def default_specs() -> list:
+    """The bank the add-on installs: 12 CETs and 3 papers."""
+    cets = [CETSpec(Gamma(g), d) for g in DEFAULT_GAMMAS for d in DEFAULT_DENSITIES]
+    papers = [PaperSpec(coarseness=c, seed=i) for i, c in enumerate(DEFAULT_COARSENESS)]
+    return cets + papers
+
+
+@dataclass(frozen=True)
+class BankEntry:
+    name: str
+    params: dict
+    file: str
+    sha256: str
+
+    def spec(self):
+        return spec_from_dict(self.params)
+
+
+@dataclass
+class Bank:
+    """A built bank: its folder, its entries by name, and what this build did."""
+
+    folder: Path
+    entries: dict
+    generated: list
+    reused: list
+
+    def path(self, name: str) -> Path:
+        return self.folder / self.entries[name].file
+
+    def find(self, spec) -> BankEntry:
+        """The entry built from exactly this spec (KeyError if the bank lacks it)."""
+        return self.entries[spec.name]
+
+    def of_kind(self, kind: str) -> list:
+        return [e for e in self.entries.values() if e.params["kind"] == kind]
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _atomic_write_bytes(path: Path, write) -> None:
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=".tmp-", suffix=path.suffix)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _read_manifest(folder: Path) -> dict:
+    try:
+        data = json.loads((folder / MANIFEST).read_text())
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(data, dict) or data.get("format") != FORMAT_VERSION:
+        return {}
+    entries = data.get("entries")
+    return {e["name"]: e for e in entries if isinstance(e, dict) and "name" in e} if isinstance(entries, list) else {}
+
+
+def _still_valid(folder: Path, old: dict | None, params: dict) -> bool:
+    if not old or old.get("params") != params:
+        return False
+    path = folder / str(old.get("file", ""))
+    try:
+        return path.is_file() and _sha256(path) == old.get("sha256")
+    except OSError:
+        return False
+
+
+def build_bank(folder, specs=None) -> Bank:
+    """Generate (or reuse) every texture of `specs` in `folder`; return the Bank.
+
+    Files whose parameters and content hash match the manifest are kept as they are; missing,
+    corrupt or outdated ones are regenerated. The manifest is rewritten atomically at the end.
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    specs = default_specs() if specs is None else list(specs)
+    names = [s.name for s in specs]
+    if len(set(names)) != len(names):
+        raise ValueError("specs must be distinct: two entries share the same parameters")
+    old = _read_manifest(folder)
+    entries, generated, reused = {}, [], []
+    for spec in specs:
+        params, name = spec.params(), spec.name
+        if _still_valid(folder, old.get(name), params):
+            entry = old[name]
+            reused.append(name)
+        else:
+            path = folder / f"{name}.png"
+            image = spec.generate()
+            _atomic_write_bytes(path, lambda tmp: write_png16(tmp, image))
+            entry = {"name": name, "params": params, "file": path.name, "sha256": _sha256(path)}
+            generated.append(name)
+        entries[name] = BankEntry(name, params, entry["file"], entry["sha256"])
+    manifest = {
+        "format": FORMAT_VERSION,
+        "entries": [e.__dict__ for e in entries.values()],
+    }
+    _atomic_write_bytes(
+        folder / MANIFEST, lambda tmp: Path(tmp).write_text(json.dumps(manifest, indent=2, sort_keys=True))
+    )
+    return Bank(folder, entries, generated, reused)

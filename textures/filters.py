@@ -1,0 +1,69 @@
+"""Small separable filters on float32 images, with a wrap mode per axis.
+
+The CET wraps in u (it tiles around the model) but not in v (v is tone: the darkest and the
+lightest rows must not bleed into each other), so each axis picks its own edge rule.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def gaussian_kernel(sigma: float) -> np.ndarray:
+    """Normalised 1D Gaussian taps out to 2.5 sigma (98.8% of the mass; 1 tap for sigma 0)."""
+    if sigma <= 0.0:
+        return np.ones(1, dtype=np.float32)
+    radius = max(1, int(math.ceil(2.5 * sigma)))
+    t = np.arange(-radius, radius + 1, dtype=np.float64)
+    k = np.exp(-0.5 * (t / sigma) ** 2)
+    return (k / k.sum()).astype(np.float32)
+
+
+def _pad(image: np.ndarray, axis: int, radius: int, wrap: bool) -> np.ndarray:
+    # np.concatenate is several times quicker than np.pad for these thin borders.
+    n = image.shape[axis]
+    if wrap:
+        before, after = _window(image, axis, n - radius, radius), _window(image, axis, 0, radius)
+    else:
+        before = np.repeat(_window(image, axis, 0, 1), radius, axis=axis)
+        after = np.repeat(_window(image, axis, n - 1, 1), radius, axis=axis)
+    return np.concatenate([before, image, after], axis=axis)
+
+
+def _window(array: np.ndarray, axis: int, start: int, n: int) -> np.ndarray:
+    index = [slice(None), slice(None)]
+    index[axis] = slice(start, start + n)
+    return array[tuple(index)]  # a view: no copy per tap
+
+
+def convolve_axis(image: np.ndarray, kernel: np.ndarray, axis: int, wrap: bool) -> np.ndarray:
+    """Correlate `image` with a symmetric 1D `kernel` along `axis` (0 = rows, 1 = columns)."""
+    radius = len(kernel) // 2
+    if radius == 0:
+        return image * kernel[0]
+    padded = _pad(image, axis, radius, wrap)
+    n = image.shape[axis]
+    out = np.empty_like(image)
+    # Symmetric taps: add the mirrored pair first, then scale once (half the multiplies).
+    centre = _window(padded, axis, radius, n)
+    np.multiply(centre, kernel[radius], out=out)
+    scratch = np.empty_like(image)
+    for offset in range(1, radius + 1):
+        np.add(
+            _window(padded, axis, radius - offset, n),
+            _window(padded, axis, radius + offset, n),
+            out=scratch,
+        )
+        scratch *= kernel[radius + offset]
+        out += scratch
+    return out
+
+
+def gaussian_blur(image: np.ndarray, sigma: float, wrap_rows: bool, wrap_cols: bool) -> np.ndarray:
+    """Separable Gaussian blur; `wrap_cols` wraps along u (axis 1), `wrap_rows` along v."""
+    kernel = gaussian_kernel(sigma)
+    out = convolve_axis(image, kernel, axis=1, wrap=wrap_cols)
+    return convolve_axis(out, kernel, axis=0, wrap=wrap_rows)
+
