@@ -102,35 +102,35 @@ def cet(
     columns, rows = uniforms[0], operator.apply_unit(uniforms[1])
     # Texel index row * width + column, computed in float32 (exact below 2^24 texels) so
     # there is one integer conversion; float rounding can land on the far edge: clamp.
+    # (u < 1 in float32 times the width stays below it, so columns need no clamp.)
     np.multiply(columns, width, out=columns)
     np.floor(columns, out=columns)
-    np.minimum(columns, width - 1, out=columns)
-    rows = rows * np.float32(height)
+    np.multiply(rows, height, out=rows)
     np.floor(rows, out=rows)
     np.minimum(rows, height - 1, out=rows)
     rows *= width
     rows += columns
     index = rows.astype(np.int32)
 
-    covered = np.zeros(height * width, dtype=bool)
-    covered[index] = True
-    covered = covered.reshape(height, width)
+    white = np.ones(height * width, dtype=bool)
+    white[index] = False
+    white = white.reshape(height, width)
     offsets = grain_offsets(grain_size)
     if len(offsets) > 1:
-        centres = covered
-        covered = np.zeros_like(centres)
+        centres = white
+        white = np.ones_like(centres)
         for dy, dx in offsets:
             # u wraps (np.roll); v does not, so shift rows without wrapping.
             shifted = np.roll(centres, dx, axis=1)
             if dy > 0:
-                covered[dy:] |= shifted[:-dy]
+                white[dy:] &= shifted[:-dy]
             elif dy < 0:
-                covered[:dy] |= shifted[-dy:]
+                white[:dy] &= shifted[-dy:]
             else:
-                covered |= shifted
+                white &= shifted
 
-    image = np.logical_not(covered).astype(np.float32)
-    if blur > 0.0:
-        image = gaussian_blur(image, blur, wrap_rows=False, wrap_cols=True)
+    if blur == 0.0:
+        return white.astype(np.float32)
+    image = gaussian_blur(white, blur, wrap_rows=False, wrap_cols=True)
     np.clip(image, 0.0, 1.0, out=image)
     return image

@@ -109,6 +109,9 @@ class Gamma(Operator):
     def _apply(self, x):
         return np.power(x, x.dtype.type(self.gamma))
 
+    def apply_unit(self, x):
+        return np.power(x, x.dtype.type(self.gamma), out=x)  # in place: x is a scratch draw
+
     def to_dict(self):
         return {"kind": self.kind, "gamma": self.gamma}
 
