@@ -7,6 +7,7 @@ traceback. Commands that need Blender import bpy only when they run.
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from pathlib import Path
 
@@ -67,9 +68,29 @@ def _cmd_textures(args) -> int:
     return 0
 
 
+def _cmd_render(args) -> int:
+    from .render_job import RenderJob, run_render_job
+
+    job = RenderJob.from_args(args)  # validates everything before Blender starts
+    out = run_render_job(job)
+    print(f"charcoal: wrote {out}")
+    return 0
+
+
 def _cmd_demo(args) -> int:
+    """The main job on the built-in default: a charcoal drawing of the default scene."""
+    out = Path(args.out)
     args.contact_sheet = True
-    return _cmd_textures(args)
+    args_bank = argparse.Namespace(**vars(args))
+    args_bank.out = str(out / "textures")
+    _cmd_textures(args_bank)
+    from .render_job import RenderJob, run_render_job
+
+    for preset in ("smudged", "light_sketch"):
+        job = RenderJob(mesh=None, output=out / f"default_{preset}.png", preset=preset, resolution=(640, 480),
+                        samples=8, light="sun")
+        print(f"charcoal: wrote {run_render_job(job)}")
+    return 0
 
 
 def _add_bank_options(parser):
@@ -78,6 +99,29 @@ def _add_bank_options(parser):
     parser.add_argument("--density", type=_positive_float, action="append", help="grain density (repeatable)")
     parser.add_argument("--size", type=int, default=512, help="texture width and height in texels")
     parser.add_argument("--seed", type=int, default=0, help="random seed (same seed, same bytes)")
+
+
+def add_render_options(parser) -> None:
+    from ..node_groups.settings import GRAIN_SPACES, LIGHTS, OPERATORS, STAGES, PRESETS
+
+    parser.add_argument("mesh", nargs="?", help="OBJ, PLY, STL, glTF or GLB file (default: the built-in scene)")
+    parser.add_argument("-o", "--output", default="charcoal.png", help="PNG to write")
+    parser.add_argument("--preset", choices=sorted(PRESETS), help="start from a built-in style")
+    parser.add_argument("--operator", choices=OPERATORS, help="contrast enhancement operator of the model")
+    parser.add_argument("--gamma", type=_positive_float, help="operator exponent (> 0; > 1 enhances contrast)")
+    parser.add_argument("--levels", type=int, help="step operator: number of steps")
+    parser.add_argument("--density", type=_positive_float, help="CET grain density (grains per texel)")
+    parser.add_argument("--smudge", type=_positive_float, help="0 grainy strokes .. 1 smudged")
+    parser.add_argument("--light", choices=LIGHTS, help="light at infinity for N.L")
+    parser.add_argument("--grain-space", choices=GRAIN_SPACES, help="where the grain is anchored")
+    parser.add_argument("--grain-scale", type=_positive_float, help="pixels per CET texel")
+    parser.add_argument("--stroke-angle", type=_positive_float, help="stroke direction, degrees")
+    parser.add_argument("--stage", choices=STAGES, help="output stage (paper's Figure 2)")
+    parser.add_argument("--resolution", default="640x480", help="WIDTHxHEIGHT in pixels")
+    parser.add_argument("--samples", type=int, default=8, help="EEVEE samples per pixel")
+    parser.add_argument("--ortho", action="store_true", help="orthographic camera")
+    parser.add_argument("--no-weld", dest="weld", action="store_false",
+                        help="keep split vertices of imported meshes (welding smooths normals across seams)")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -90,6 +134,9 @@ def build_parser() -> argparse.ArgumentParser:
     demo = commands.add_parser("demo", help="the main job on the built-in default")
     _add_bank_options(demo)
     demo.set_defaults(run=_cmd_demo)
+    render = commands.add_parser("render", help="render a mesh file (or the built-in scene) in charcoal")
+    add_render_options(render)
+    render.set_defaults(run=_cmd_render)
     return parser
 
 
@@ -100,9 +147,18 @@ def main(argv=None) -> int:
     except CommandError as error:
         print(f"charcoal: error: {error}", file=sys.stderr)
         return EXIT_USAGE
+    except ValueError as error:  # CharcoalError and the engine's own validation
+        print(f"charcoal: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
     except KeyboardInterrupt:
         print("charcoal: interrupted", file=sys.stderr)
         return 130
+    except Exception as error:  # a bug, not bad input: one line unless asked for the trace
+        if os.environ.get("CHARCOAL_DEBUG"):
+            raise
+        print(f"charcoal: internal error: {type(error).__name__}: {error} (set CHARCOAL_DEBUG=1 for "
+              f"the traceback)", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

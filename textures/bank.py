@@ -23,7 +23,7 @@ from .operators import Gamma, Operator, operator_from_dict
 from .paper import check_paper_params, paper
 from .png import write_png16
 
-__all__ = ["CETSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "spec_from_dict"]
+__all__ = ["CETSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "ensure_texture", "spec_from_dict"]
 
 MANIFEST = "bank.json"
 FORMAT_VERSION = 1  # bump when generation changes, so old caches are rebuilt
@@ -204,11 +204,29 @@ def _still_valid(folder: Path, old: dict | None, params: dict) -> bool:
         return False
 
 
+def _ensure_entry(folder: Path, old: dict | None, spec) -> tuple:
+    """(entry dict, generated?) for one spec: reuse the old entry if it is still valid."""
+    params, name = spec.params(), spec.name
+    if _still_valid(folder, old, params):
+        return old, False
+    path = folder / f"{name}.png"
+    image = spec.generate()
+    _atomic_write_bytes(path, lambda tmp: write_png16(tmp, image))
+    return {"name": name, "params": params, "file": path.name, "sha256": _sha256(path)}, True
+
+
+def _write_manifest(folder: Path, entries: dict) -> None:
+    manifest = {"format": FORMAT_VERSION, "entries": [e.__dict__ for e in entries.values()]}
+    text = json.dumps(manifest, indent=2, sort_keys=True)
+    _atomic_write_bytes(folder / MANIFEST, lambda tmp: Path(tmp).write_text(text))
+
+
 def build_bank(folder, specs=None) -> Bank:
     """Generate (or reuse) every texture of `specs` in `folder`; return the Bank.
 
     Files whose parameters and content hash match the manifest are kept as they are; missing,
-    corrupt or outdated ones are regenerated. The manifest is rewritten atomically at the end.
+    corrupt or outdated ones are regenerated. The manifest is rewritten atomically at the end
+    and lists exactly `specs`.
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -219,22 +237,23 @@ def build_bank(folder, specs=None) -> Bank:
     old = _read_manifest(folder)
     entries, generated, reused = {}, [], []
     for spec in specs:
-        params, name = spec.params(), spec.name
-        if _still_valid(folder, old.get(name), params):
-            entry = old[name]
-            reused.append(name)
-        else:
-            path = folder / f"{name}.png"
-            image = spec.generate()
-            _atomic_write_bytes(path, lambda tmp: write_png16(tmp, image))
-            entry = {"name": name, "params": params, "file": path.name, "sha256": _sha256(path)}
-            generated.append(name)
-        entries[name] = BankEntry(name, params, entry["file"], entry["sha256"])
-    manifest = {
-        "format": FORMAT_VERSION,
-        "entries": [e.__dict__ for e in entries.values()],
-    }
-    _atomic_write_bytes(
-        folder / MANIFEST, lambda tmp: Path(tmp).write_text(json.dumps(manifest, indent=2, sort_keys=True))
-    )
+        entry, made = _ensure_entry(folder, old.get(spec.name), spec)
+        (generated if made else reused).append(spec.name)
+        entries[spec.name] = BankEntry(spec.name, entry["params"], entry["file"], entry["sha256"])
+    _write_manifest(folder, entries)
     return Bank(folder, entries, generated, reused)
+
+
+def ensure_texture(folder, spec) -> Path:
+    """The file of one texture in the bank at `folder`, generating it (and listing it in the
+    manifest beside the others) if it is missing or damaged. For textures outside the
+    default bank, e.g. a material's own density or operator."""
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    old = _read_manifest(folder)
+    entry, made = _ensure_entry(folder, old.get(spec.name), spec)
+    if made or spec.name not in old:
+        entries = {n: BankEntry(n, e["params"], e["file"], e["sha256"]) for n, e in old.items()}
+        entries[spec.name] = BankEntry(spec.name, entry["params"], entry["file"], entry["sha256"])
+        _write_manifest(folder, entries)
+    return folder / entry["file"]

@@ -1,0 +1,194 @@
+"""The scripting API, for `blender -b --python` scripts and bpy-module users.
+
+    from charcoal.charcoal_addon import api          # bl_ext.<repo>.charcoal.charcoal_addon
+    mat = api.apply(bpy.context.selected_objects, preset="smudged", gamma=3.0)
+    api.configure(mat, smudge=0.5, stage="enhanced")
+    api.render("/tmp/drawing.png", resolution=(512, 512), samples=4)
+
+Every function validates its input first and raises CharcoalError (a ValueError with a
+one-line message) before anything in the file is modified.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import bpy
+
+from ..node_groups import PRESETS, CharcoalSettings
+from . import colour, compat, material as charcoal_material
+from .messages import CharcoalError, info, warn
+
+__all__ = ["CharcoalSettings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
+
+DEFAULT_NAME = "Charcoal"
+
+
+def _settings(settings=None, preset=None, changes=None) -> CharcoalSettings:
+    if settings is not None and preset is not None:
+        raise CharcoalError("give settings or preset, not both")
+    if preset is not None:
+        if preset not in PRESETS:
+            raise CharcoalError(f"preset must be one of {', '.join(PRESETS)}; got {preset!r}")
+        settings = PRESETS[preset]
+    if isinstance(settings, dict):
+        settings = CharcoalSettings.from_dict(settings)
+    settings = settings or CharcoalSettings()
+    if not isinstance(settings, CharcoalSettings):
+        raise CharcoalError(f"settings must be CharcoalSettings or a dict, got {type(settings).__name__}")
+    try:
+        return settings.updated(**(changes or {}))
+    except ValueError as error:
+        raise CharcoalError(str(error)) from None
+
+
+def _meshes(objects) -> list:
+    if objects is None:
+        objects = bpy.context.selected_objects
+    if isinstance(objects, bpy.types.Object):
+        objects = [objects]
+    meshes = []
+    for obj in objects:
+        if not isinstance(obj, bpy.types.Object):
+            raise CharcoalError(f"objects must be Blender objects, got {obj!r}")
+        if obj.type != "MESH":
+            info(f"skipped {obj.name!r}: a {obj.type.lower()}, not a mesh")
+        elif obj.data.library is not None:
+            raise CharcoalError(f"mesh of {obj.name!r} is linked from a library: make it local first")
+        else:
+            meshes.append(obj)
+    if not meshes:
+        raise CharcoalError("no mesh objects to apply Charcoal to (select one or more meshes)")
+    return meshes
+
+
+def pixels_per_unit(scene, point) -> float:
+    """Pixels that one world unit covers at `point`, seen through the scene's camera."""
+    camera = scene.camera
+    width = scene.render.resolution_x * scene.render.resolution_percentage / 100.0
+    if camera is None:
+        return 100.0
+    data = camera.data
+    if data.type == "ORTHO":
+        world_width = data.ortho_scale
+    else:
+        depth = -(camera.matrix_world.inverted() @ point).z
+        sensor = data.sensor_height if data.sensor_fit == "VERTICAL" else data.sensor_width
+        world_width = max(depth, 1e-6) * sensor / data.lens
+    return width / world_width
+
+
+def object_grain_plane(scene, obj) -> tuple:
+    """(object_plane, object_scale) that make object-space grain look, from the camera at
+    this moment, like screen-space grain: the view plane carried into the object's space."""
+    rotation = obj.matrix_world.to_quaternion()
+    if scene.camera is not None:
+        view = scene.camera.matrix_world.to_quaternion()
+        rotation = view.inverted() @ rotation
+    per_unit = pixels_per_unit(scene, obj.matrix_world.translation)
+    scale = tuple(per_unit * abs(s) for s in obj.matrix_world.to_scale())
+    return tuple(rotation.to_euler("XYZ")), scale
+
+
+def _resolve_grain_space(settings: CharcoalSettings, meshes, changes) -> CharcoalSettings:
+    if settings.grain_space == "uv":
+        missing = [o.name for o in meshes if not o.data.uv_layers]
+        if missing:
+            warn(f"{', '.join(missing)} has no UV map: grain space falls back from 'uv' to 'object'")
+            settings = settings.updated(grain_space="object")
+    if settings.grain_space == "object" and not {"object_plane", "object_scale"} & set(changes):
+        # A shared material has one plane: the first object's (apply_each() for one each).
+        bpy.context.view_layer.update()  # scripts may have moved things since the last update
+        plane, scale = object_grain_plane(bpy.context.scene, meshes[0])
+        settings = settings.updated(object_plane=plane, object_scale=scale)
+    return settings
+
+
+def _assign(obj, mat) -> None:
+    if not obj.material_slots:
+        obj.data.materials.append(mat)
+        return
+    for slot in obj.material_slots:
+        if slot.material != mat:
+            slot.material = mat
+
+
+def _material_named(name: str):
+    mat = bpy.data.materials.get(name)
+    if mat is not None and mat.library is not None:
+        raise CharcoalError(f"material {name!r} is linked from {mat.library.filepath}: left untouched")
+    return mat
+
+
+def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=None, **changes):
+    """Give the mesh objects one shared Charcoal material and return it.
+
+    settings: CharcoalSettings or dict; preset: a name in PRESETS; keyword changes override
+    single settings (gamma=3.0, smudge=0.5, ...). Non-mesh objects are skipped with a message.
+    Applying the same settings again changes nothing.
+    """
+    scene = scene or bpy.context.scene
+    meshes = _meshes(objects)
+    chosen = _resolve_grain_space(_settings(settings, preset, changes), meshes, changes)
+    charcoal_material.check(chosen)  # fail before creating anything
+    mat = _material_named(name) or bpy.data.materials.new(name)
+    charcoal_material.configure(mat, chosen, scene)
+    for obj in meshes:
+        _assign(obj, mat)
+    message = colour.use_display_values(scene)
+    if message:
+        info(message)
+    return mat
+
+
+def apply_each(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=None, **changes) -> list:
+    """Like apply(), but one material per object ("<name>.<object>"), for per-object styles."""
+    meshes = _meshes(objects)
+    return [apply([o], settings, preset=preset, name=f"{name}.{o.name}", scene=scene, **changes) for o in meshes]
+
+
+def configure(material, scene=None, **changes) -> CharcoalSettings:
+    """Change settings of a Charcoal material in place; returns the new settings."""
+    if not charcoal_material.is_charcoal(material):
+        raise CharcoalError(f"{getattr(material, 'name', material)!r} is not a Charcoal material")
+    try:
+        settings = charcoal_material.settings_of(material).updated(**changes)
+    except ValueError as error:
+        raise CharcoalError(str(error)) from None
+    charcoal_material.configure(material, settings, scene or bpy.context.scene)
+    return settings
+
+
+settings_of = charcoal_material.settings_of
+is_charcoal = charcoal_material.is_charcoal
+
+
+def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE") -> Path:
+    """Render the scene's camera view to a PNG at `filepath` with EEVEE (or 'CYCLES')."""
+    scene = scene or bpy.context.scene
+    if scene.camera is None:
+        raise CharcoalError(f"scene {scene.name!r} has no camera to render from")
+    if engine not in ("EEVEE", "CYCLES"):
+        raise CharcoalError(f"engine must be EEVEE or CYCLES, got {engine!r}")
+    path = Path(filepath).expanduser().resolve()
+    if not path.parent.is_dir():
+        raise CharcoalError(f"output folder {path.parent} does not exist")
+    render_settings = scene.render
+    render_settings.engine = compat.eevee_engine() if engine == "EEVEE" else "CYCLES"
+    if resolution is not None:
+        width, height = resolution
+        if not (1 <= int(width) <= 16384 and 1 <= int(height) <= 16384):
+            raise CharcoalError(f"resolution must be between 1 and 16384 pixels, got {width} x {height}")
+        render_settings.resolution_x, render_settings.resolution_y = int(width), int(height)
+        render_settings.resolution_percentage = 100
+    if samples is not None:
+        if not 1 <= int(samples) <= 4096:
+            raise CharcoalError(f"samples must be in [1, 4096], got {samples}")
+        if engine == "EEVEE":
+            scene.eevee.taa_render_samples = int(samples)
+        else:
+            scene.cycles.samples = int(samples)
+    render_settings.image_settings.file_format = "PNG"
+    render_settings.filepath = str(path)
+    bpy.ops.render.render(write_still=True, scene=scene.name)
+    return path

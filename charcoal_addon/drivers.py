@@ -1,0 +1,52 @@
+"""Drivers that tie a material's sockets to the scene: the sun's direction, the frame size.
+
+Drivers (not update callbacks) so the values follow animation: a keyed sun turns the shading
+frame by frame. Only simple expressions are used, which Blender evaluates without enabling
+Python script auto-execution.
+"""
+
+from __future__ import annotations
+
+
+def _drive(socket, index, expression, variables):
+    """variables: [(name, id_type, id, data_path)]"""
+    socket.driver_remove("default_value", index)
+    fcurve = socket.driver_add("default_value", index)
+    driver = fcurve.driver
+    driver.type = "SCRIPTED"
+    for name, id_type, target_id, path in variables:
+        var = driver.variables.new()
+        var.name = name
+        var.type = "SINGLE_PROP"
+        var.targets[0].id_type = id_type
+        var.targets[0].id = target_id
+        var.targets[0].data_path = path
+    driver.expression = expression
+    return fcurve
+
+
+def drive_sun_direction(node, sun) -> None:
+    """Combine XYZ node := the sun's +Z axis in world space (light travels along -Z)."""
+    for row, axis in enumerate("XYZ"):
+        socket = node.inputs[axis]
+        socket.driver_remove("default_value")
+        if sun is None:
+            continue
+        # RNA stores matrices column-major: matrix_world[2] is the Z axis column.
+        _drive(socket, -1, "d", [("d", "OBJECT", sun, f"matrix_world[2][{row}]")])
+
+
+def drive_frame_size(mapping_node, scene) -> None:
+    """Mapping node scale := the render size in pixels, so Window coordinates become pixels."""
+    scale = mapping_node.inputs["Scale"]
+    for index, axis in enumerate("xy"):
+        _drive(scale, index, "size * percent / 100", [
+            ("size", "SCENE", scene, f"render.resolution_{axis}"),
+            ("percent", "SCENE", scene, "render.resolution_percentage"),
+        ])
+
+
+def clear_drivers(node) -> None:
+    for socket in node.inputs:
+        if hasattr(socket, "default_value"):
+            socket.driver_remove("default_value")

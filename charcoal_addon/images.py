@@ -1,0 +1,39 @@
+"""The one place where texture images enter Blender.
+
+CETs and papers are 16-bit PNGs in the texture cache (see texture_cache.py); Blender loads
+them as data (Non-Color), so no view transform or colour space touches the tones.
+"""
+
+from __future__ import annotations
+
+import os
+
+import bpy
+
+from ..textures import ensure_texture
+from . import texture_cache
+
+
+def load_texture(spec):
+    """The bpy image of a texture spec (CETSpec or PaperSpec), loading or generating it."""
+    image = bpy.data.images.get(spec.name)
+    if image is not None and image.library is None and (image.packed_file or image.has_data or _file_ok(image)):
+        return image
+    bank = texture_cache.ensure_bank()
+    path = bank.path(spec.name) if spec.name in bank.entries else ensure_texture(bank.folder, spec)
+    if image is None:
+        image = bpy.data.images.load(str(path), check_existing=False)
+        image.name = spec.name
+    else:  # the datablock survived but lost its file: point it at the regenerated one
+        image.filepath = str(path)
+        image.reload()
+    image.colorspace_settings.name = "Non-Color"
+    image["charcoal_texture"] = spec.name
+    return image
+
+
+def _file_ok(image) -> bool:
+    try:
+        return bool(image.filepath) and os.path.isfile(bpy.path.abspath(image.filepath))
+    except (OSError, ValueError):
+        return False

@@ -1,0 +1,103 @@
+"""A Charcoal material: build its tree from settings, and change settings in place.
+
+Settings changes that are socket values (gamma, smudge, scale, angle, curve points, operator,
+stage) or an image swap (density, texture operator) keep every node and link, so EEVEE does
+not recompile the shader; only a new light source or grain space rebuilds the tree.
+"""
+
+from __future__ import annotations
+
+import json
+
+import bpy
+
+from ..node_groups import CharcoalSettings, enhance_spec, material_spec, smudge_spec
+from ..node_groups.charcoal_material import CURVE_NODE, IMAGE_NODE, MAPPING_NODE, SUN_NODE
+from . import compat, drivers, images
+from .messages import CharcoalError
+from .node_builder import ensure_group, ensure_tree
+
+SETTINGS_KEY = "charcoal_settings"
+
+
+def ensure_groups() -> None:
+    ensure_group(enhance_spec())
+    ensure_group(smudge_spec())
+
+
+def is_charcoal(material) -> bool:
+    return material is not None and SETTINGS_KEY in material.keys()
+
+
+def settings_of(material) -> CharcoalSettings:
+    if not is_charcoal(material):
+        raise CharcoalError(f"material {material.name!r} is not a Charcoal material")
+    return CharcoalSettings.from_dict(json.loads(material[SETTINGS_KEY]))
+
+
+def _sun_object(settings: CharcoalSettings):
+    if settings.light != "sun":
+        return None
+    if not settings.sun:
+        raise CharcoalError("light 'sun' needs a Sun object: set sun to its name")
+    obj = bpy.data.objects.get(settings.sun)
+    if obj is None or obj.type != "LIGHT" or obj.data.type != "SUN":
+        raise CharcoalError(f"sun {settings.sun!r} is not a Sun light object in this file")
+    return obj
+
+
+def check(settings: CharcoalSettings) -> None:
+    """Raise CharcoalError if these settings cannot be built in this file."""
+    _sun_object(settings)
+
+
+def set_curve(node, points) -> None:
+    """Make a Float Curve node's curve the piecewise-linear operator through `points`."""
+    curve = node.mapping.curves[0]
+    while len(curve.points) > len(points):
+        curve.points.remove(curve.points[-1])
+    while len(curve.points) < len(points):
+        curve.points.new(1.0, 1.0)
+    for point, (x, y) in zip(curve.points, points):
+        point.location = (x, y)
+        point.handle_type = "VECTOR"  # straight segments: piecewise linear
+    node.mapping.use_clip = True
+    node.mapping.update()
+
+
+def _set_value(socket, value) -> None:
+    current = socket.default_value
+    same = (tuple(current) == tuple(value)) if isinstance(value, tuple) else current == value
+    if not same:
+        socket.default_value = value
+
+
+def configure(material, settings: CharcoalSettings, scene) -> bool:
+    """Give `material` these settings (build its tree if needed). True if the tree was rebuilt.
+
+    Everything that can fail is checked before the material is touched.
+    """
+    if material.library is not None:
+        raise CharcoalError(f"material {material.name!r} is linked from {material.library.filepath}: "
+                            f"make it local to change it")
+    sun = _sun_object(settings)
+    spec = material_spec(settings)
+    ensure_groups()
+    compat.ensure_material_nodes(material)
+    tree = material.node_tree
+    rebuilt = ensure_tree(tree, spec)
+    nodes = tree.nodes
+    for (node_name, socket_name), value in settings.socket_values().items():
+        _set_value(nodes[node_name].inputs[socket_name], value)
+    set_curve(nodes[CURVE_NODE], settings.curve)
+    image = images.load_texture(settings.texture_spec())
+    if nodes[IMAGE_NODE].image != image:
+        nodes[IMAGE_NODE].image = image
+    if "Grain UV" in nodes and nodes["Grain UV"].uv_map != settings.uv_map:
+        nodes["Grain UV"].uv_map = settings.uv_map
+    if SUN_NODE in nodes:
+        drivers.drive_sun_direction(nodes[SUN_NODE], sun)
+    if settings.grain_space == "screen":
+        drivers.drive_frame_size(nodes[MAPPING_NODE], scene)
+    material[SETTINGS_KEY] = json.dumps(settings.to_dict(), sort_keys=True)
+    return rebuilt

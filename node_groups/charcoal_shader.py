@@ -1,0 +1,111 @@
+"""The two shared shader groups of the Charcoal material (the paper's Figure 2).
+
+"Charcoal Enhance" is the contrast enhanced model and the grain lookup: it clamps the shade
+N.L, applies the operator C (gamma, the material's curve, or a step), and turns the grain
+position into the CET coordinate (u along the stroke direction, v = the enhanced shade).
+
+"Charcoal Smudge" takes the CET sample: the grainy strokes, multiplied by the enhanced shade
+for smudging, then the output stage switch, encoded for the 'Standard' view transform.
+
+Everything per material (the light, the grain space, the CET image, the operator curve) lives
+in the material's own tree around these groups (see charcoal_material.py): one shared group
+cannot hold a different image or curve for each material.
+"""
+
+from __future__ import annotations
+
+from .graph import Graph
+
+ENHANCE = "Charcoal Enhance"
+SMUDGE = "Charcoal Smudge"
+# Bump when a group's nodes or links change: saved files with an older group get it rebuilt.
+ENHANCE_VERSION = 1
+SMUDGE_VERSION = 1
+
+
+def enhance_spec():
+    g = Graph(ENHANCE, version=ENHANCE_VERSION, description="Contrast enhanced shade and CET lookup")
+    shade = g.clamp(g.input("Shade", default=0.5, min=0.0, max=1.0, description="Diffuse shade N.L"),
+                    name="Clamp Shade", label="Shade N.L")
+    curve_shade = g.clamp(g.input("Curve Shade", default=0.5, description="The material's operator curve of the shade"),
+                          name="Clamp Curve", label="Curve C(N.L)")
+    operator = g.input("Operator", default=0.0, min=0.0, max=2.0, description="0 gamma, 1 curve, 2 step")
+    gamma = g.input("Gamma", default=2.5, min=0.01, max=20.0)
+    levels = g.input("Levels", default=3.0, min=1.0, max=255.0)
+
+    # The three operators; all are cheap, so choosing one is a socket value, not a relink.
+    powered = g.math("POWER", shade, gamma, name="Gamma Operator", label="x^gamma")
+    scaled = g.math("MULTIPLY", shade, g.math("ADD", levels, 1.0, name="Levels Plus One"), name="Step Scale")
+    stepped = g.math("MINIMUM", g.math("DIVIDE", g.math("FLOOR", scaled, name="Step Floor"), levels, name="Step Divide"),
+                     1.0, name="Step Operator", label="Step")
+    picked = g.mix(g.equals(operator, 1, name="Is Curve"), powered, curve_shade, name="Pick Curve")
+    enhanced = g.mix(g.equals(operator, 2, name="Is Step"), picked, stepped, name="Enhanced Shade", label="C(N.L)")
+
+    # Grain coordinates: rotate the grain position by the stroke angle; u runs along it.
+    position = g.add("ShaderNodeSeparateXYZ", "Grain Position", Vector=g.input(
+        "Grain Position", "VECTOR", default=(0.0, 0.0, 0.0), description="Grain-space position in pixels"))
+    angle = g.input("Stroke Angle", default=0.785398, description="Direction of u, radians")
+    cos_a, sin_a = g.math("COSINE", angle, name="Cos Angle"), g.math("SINE", angle, name="Sin Angle")
+    x, y = position["X"], position["Y"]
+    along = g.math("MULTIPLY_ADD", y, sin_a, g.math("MULTIPLY", x, cos_a, name="X Cos"), name="Along Stroke")
+    across = g.math("SUBTRACT", g.math("MULTIPLY", y, cos_a, name="Y Cos"),
+                    g.math("MULTIPLY", x, sin_a, name="X Sin"), name="Across Stroke")
+    scale = g.input("Grain Scale", default=2.0, min=0.05, max=64.0, description="Pixels per CET texel")
+    along_texels = g.math("DIVIDE", along, scale, name="Along Texels")
+    across_texels = g.math("DIVIDE", across, scale, name="Across Texels")
+    width = g.input("Texture Width", default=512.0, min=2.0)
+    height = g.input("Texture Height", default=512.0, min=2.0)
+    u = g.math("DIVIDE", along_texels, width, name="U")
+
+    # Stroke length: at a fixed tone the CET varies along u only, so the paper's pure lookup
+    # draws endless streaks wherever the shade is flat (LOOK.md, note 2). Across the strokes,
+    # step to the next CET row every `length` texels, cycling through `jitter` rows: strokes
+    # then end after about `length` texels and neighbours draw other grains, while the tone
+    # moves by at most jitter/2 rows. Math DIVIDE gives 0 for x/0, so jitter 0 is exactly the
+    # paper's lookup.
+    jitter = g.input("Grain Jitter", default=16.0, min=0.0, max=128.0, description="CET rows cycled across strokes")
+    length = g.input("Stroke Length", default=12.0, min=0.1, max=1024.0, description="Texels before a stroke ends")
+    period = g.math("MULTIPLY", length, jitter, name="Jitter Period")
+    phase = g.math("FRACT", g.math("DIVIDE", across_texels, period, name="Jitter Cycles"), name="Jitter Phase")
+    offset_rows = g.math("MULTIPLY", g.math("SUBTRACT", phase, 0.5, name="Centre Phase"), jitter, name="Jitter Rows")
+    v_raw = g.math("ADD", enhanced, g.math("DIVIDE", offset_rows, height, name="Jitter V"), name="V Jittered")
+    # v must not wrap (the darkest row next to the lightest): keep it half a texel inside.
+    half = g.math("DIVIDE", 0.5, height, name="Half Texel")
+    v = g.clamp(v_raw, half, g.math("SUBTRACT", 1.0, half, name="Top Texel"), name="V")
+    lookup = g.add("ShaderNodeCombineXYZ", "Lookup", X=u, Y=v, Z=0.0)
+
+    g.output("Shade", shade)
+    g.output("Enhanced Shade", enhanced)
+    g.output("Lookup", lookup["Vector"], type="VECTOR")
+    return g.spec()
+
+
+def smudge_spec():
+    g = Graph(SMUDGE, version=SMUDGE_VERSION, description="Grainy strokes, smudging and output stage")
+    grain = g.input("Grain", default=1.0, min=0.0, max=1.0, description="The CET sample")
+    enhanced = g.input("Enhanced Shade", default=0.5, min=0.0, max=1.0)
+    shade = g.input("Shade", default=0.5, min=0.0, max=1.0)
+    smudge = g.input("Smudge", default=0.0, min=0.0, max=1.0, description="0 grainy strokes, 1 smudged")
+    stage = g.input("Stage", default=0.0, min=0.0, max=3.0, description="0 final, 1 shade, 2 enhanced, 3 grain")
+
+    # Smudging: the textured model modulated by the enhanced model, by `smudge`.
+    modulation = g.mix(smudge, 1.0, enhanced, name="Smudge Amount")
+    final = g.math("MULTIPLY", grain, modulation, name="Smudged", label="Grain x C(N.L)")
+
+    shown = g.mix(g.equals(stage, 1, name="Is Shade Stage"), final, shade, name="Stage Shade")
+    shown = g.mix(g.equals(stage, 2, name="Is Enhanced Stage"), shown, enhanced, name="Stage Enhanced")
+    shown = g.mix(g.equals(stage, 3, name="Is Grain Stage"), shown, grain, name="Stage Grain")
+    display = g.clamp(shown, name="Display Value")
+
+    # A drawing is designed in display values (the paper's framebuffer). Emission is scene
+    # linear and the 'Standard' view transform applies the sRGB curve, so undo that curve
+    # here: a display value d then lands in the PNG as round(255 d).
+    low = g.math("DIVIDE", display, 12.92, name="sRGB Linear Low")
+    high = g.math("POWER", g.math("DIVIDE", g.math("ADD", display, 0.055, name="sRGB Offset"), 1.055,
+                                  name="sRGB Scale"), 2.4, name="sRGB Linear High")
+    linear = g.mix(g.math("LESS_THAN", display, 0.04045, name="sRGB Is Low"), high, low, name="Scene Linear")
+    emission = g.add("ShaderNodeEmission", "Emission", Color=linear, Strength=1.0)
+
+    g.output("Shader", emission["Emission"], type="SHADER")
+    g.output("Display", display)
+    return g.spec()

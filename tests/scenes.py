@@ -1,0 +1,92 @@
+"""Small Blender test scenes built from primitives, and reading renders back as arrays."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+
+def image_array(path) -> np.ndarray:
+    """A rendered PNG as float64 display values in [0, 1] (bytes / 255), row 0 at the top."""
+    import bpy
+
+    image = bpy.data.images.load(str(path), check_existing=False)
+    try:
+        width, height = image.size
+        pixels = np.empty(width * height * 4, dtype=np.float32)
+        image.pixels.foreach_get(pixels)
+    finally:
+        bpy.data.images.remove(image)
+    # Blender's image rows start at the bottom; bytes come back as k/255 exactly.
+    rgb = pixels.reshape(height, width, 4)[::-1, :, :3].astype(np.float64)
+    return rgb.mean(axis=2)
+
+
+def sphere_scene(size=96, ortho_scale=2.4, segments=256, rings=128):
+    """A smooth unit sphere at the origin, an orthographic camera on +Z, white world."""
+    import bpy
+
+    from charcoal.charcoal_addon import scene_setup
+
+    scene = scene_setup.empty_scene()
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=segments, ring_count=rings, radius=1.0)
+    sphere = bpy.context.active_object
+    for poly in sphere.data.polygons:
+        poly.use_smooth = True
+    camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
+    scene.collection.objects.link(camera)
+    camera.location = (0.0, 0.0, 10.0)
+    camera.data.type = "ORTHO"
+    camera.data.ortho_scale = ortho_scale
+    scene.camera = camera
+    scene.render.resolution_x = scene.render.resolution_y = size
+    scene.render.resolution_percentage = 100
+    scene.render.dither_intensity = 0.0
+    scene.render.filter_size = 0.5  # keep each pixel's value local for exact comparisons
+    scene_setup.paper_world(scene)
+    bpy.context.view_layer.update()
+    return scene, sphere
+
+
+def sphere_normal_dot_view(size, ortho_scale):
+    """Per pixel: N.L of the unit sphere for light from the camera (+Z), and the rim radius."""
+    centres = (np.arange(size) + 0.5 - size / 2) / size * ortho_scale
+    x = centres[None, :]
+    y = -centres[:, None]  # row 0 is the top of the frame
+    r2 = x * x + y * y
+    return np.sqrt(np.clip(1.0 - r2, 0.0, 1.0)), np.sqrt(r2)
+
+
+def render(tmp_path, name, scene=None, samples=1):
+    from charcoal.charcoal_addon import api
+
+    path = api.render(tmp_path / f"{name}.png", scene=scene, samples=samples)
+    return image_array(path)
+
+
+def sun_rotation_towards(direction):
+    """Euler rotation for a Sun whose light comes from `direction` (its +Z axis)."""
+    from mathutils import Vector
+
+    return Vector(direction).normalized().to_track_quat("Z", "Y").to_euler()
+
+
+def high_frequency_energy(image: np.ndarray) -> float:
+    """Mean squared difference between neighbours: how much fine grain an image holds."""
+    return float((np.diff(image, axis=0) ** 2).mean() + (np.diff(image, axis=1) ** 2).mean())
+
+
+def rank_correlation(a: np.ndarray, b: np.ndarray) -> float:
+    ra = np.argsort(np.argsort(a)).astype(float)
+    rb = np.argsort(np.argsort(b)).astype(float)
+    return float(np.corrcoef(ra, rb)[0, 1])
+
+
+def block_means(image: np.ndarray, block: int) -> np.ndarray:
+    h, w = (s - s % block for s in image.shape)
+    return image[:h, :w].reshape(h // block, block, w // block, block).mean(axis=(1, 3))
+
+
+__all__ = ["image_array", "sphere_scene", "sphere_normal_dot_view", "render", "sun_rotation_towards",
+           "high_frequency_energy", "rank_correlation", "block_means", "math"]

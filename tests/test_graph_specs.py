@@ -1,0 +1,107 @@
+"""The node-graph specs, checked without Blender: valid, readable layout, settings mapping."""
+
+import pytest
+
+from charcoal.node_groups import CharcoalSettings, PRESETS, enhance_spec, material_spec, smudge_spec
+from charcoal.node_groups.graph import Graph, Out
+from charcoal.node_groups.settings import GRAIN_SPACES, LIGHTS
+from charcoal.node_groups.spec import GROUP_INPUT, GROUP_OUTPUT, Socket, SpecError, layout, signature, validate
+
+
+def all_specs():
+    yield enhance_spec()
+    yield smudge_spec()
+    for light in LIGHTS:
+        for space in GRAIN_SPACES:
+            yield material_spec(CharcoalSettings(light=light, grain_space=space))
+
+
+@pytest.mark.parametrize("spec", list(all_specs()), ids=lambda s: s.name)
+def test_every_spec_validates_and_lays_out_left_to_right(spec):
+    validate(spec)
+    where = layout(spec)
+    for link in spec.links:
+        assert where[link.from_node][0] < where[link.to_node][0], link  # data flows rightwards
+    assert len(set(where.values())) == len(where)  # no two nodes on top of each other
+
+
+def test_specs_are_deterministic():
+    assert signature(enhance_spec()) == signature(enhance_spec())
+    assert signature(material_spec(CharcoalSettings())) == signature(material_spec(CharcoalSettings(gamma=3)))
+
+
+def test_only_light_and_grain_space_change_the_material_structure():
+    base = signature(material_spec(CharcoalSettings()))
+    for changes in ({"gamma": 3.1}, {"density": 2.0}, {"smudge": 1.0}, {"grain_scale": 3.0}, {"stroke_angle": 10},
+                    {"curve": ((0, 0), (1, 1))}, {"operator": "step"}, {"stage": "grain"}, {"levels": 5}):
+        assert signature(material_spec(CharcoalSettings(**changes))) == base, changes
+    assert signature(material_spec(CharcoalSettings(light="sun"))) != base
+    assert signature(material_spec(CharcoalSettings(grain_space="screen"))) != base
+
+
+def test_socket_values_address_real_sockets():
+    spec = material_spec(CharcoalSettings())
+    groups = {"Charcoal Enhance": enhance_spec(), "Charcoal Smudge": smudge_spec()}
+    for (node, socket), _ in CharcoalSettings().socket_values().items():
+        if node in groups:
+            assert socket in {s.name for s in groups[node].inputs}, (node, socket)
+        else:
+            spec.node(node)  # raises KeyError if missing
+
+
+def test_validator_catches_an_unlinked_output():
+    g = Graph("NoOut")
+    g._outputs.append(Socket("Y"))
+    with pytest.raises(SpecError, match="not linked"):
+        g.spec()
+
+
+def test_validator_catches_an_input_linked_twice():
+    g = Graph("Twice")
+    g.add("ShaderNodeMath", "A", Value=g.add("ShaderNodeMath", "B")["Value"])
+    g.link(g.add("ShaderNodeMath", "C")["Value"], "A", "Value")
+    with pytest.raises(SpecError, match="linked twice"):
+        g.spec()
+
+
+def test_validator_catches_a_cycle():
+    g = Graph("Loop")
+    g.add("ShaderNodeMath", "A", Value=Out("B", "Value"))
+    g.add("ShaderNodeMath", "B", Value=Out("A", "Value"))
+    with pytest.raises(SpecError, match="cycle"):
+        g.spec()
+
+
+def test_validator_catches_unknown_nodes_and_sockets():
+    g = Graph("Unknown")
+    g.output("Y", Out("Ghost", "Value"))
+    with pytest.raises(SpecError, match="unknown node"):
+        g.spec()
+    g = Graph("UnknownInput")
+    g.add("ShaderNodeMath", "A", Value=Out(GROUP_INPUT, "Nothing"))
+    with pytest.raises(SpecError, match="unknown group input"):
+        g.spec()
+
+
+def test_group_input_and_output_are_not_spec_nodes():
+    assert all(n.name not in (GROUP_INPUT, GROUP_OUTPUT) for n in enhance_spec().nodes)
+
+
+@pytest.mark.parametrize(
+    "changes, name",
+    [({"gamma": 0}, "gamma"), ({"gamma": -1}, "gamma"), ({"density": -0.1}, "density"), ({"smudge": 1.5}, "smudge"),
+     ({"light": "moon"}, "light"), ({"grain_space": "world"}, "grain_space"), ({"stage": "x"}, "stage"),
+     ({"operator": "sigmoid"}, "operator"), ({"curve": ((0, 0),)}, "points"), ({"levels": 0}, "levels"),
+     ({"grain_scale": 0}, "grain_scale"), ({"colour": 1}, "unknown")],
+)
+def test_settings_reject_bad_values_with_the_name(changes, name):
+    with pytest.raises(ValueError, match=name):
+        CharcoalSettings().updated(**changes)
+
+
+def test_settings_round_trip_and_presets():
+    for preset in PRESETS.values():
+        assert CharcoalSettings.from_dict(preset.to_dict()) == preset
+    s = CharcoalSettings(texture_operator={"kind": "gamma", "gamma": 3.0}, operator="curve")
+    assert s.texture_spec().operator.gamma == 3.0  # the paper's section 5: texture and model differ
+    assert CharcoalSettings(operator="step").texture_spec().operator.kind == "gamma"
