@@ -79,7 +79,10 @@ def default_scene():
     return scene, [monkey, torus, sphere]
 
 
-def add_sun(scene, name="Charcoal Sun", rotation=(math.radians(40), math.radians(-35), math.radians(20))):
+DRAWING_LIGHT = (0.698, -0.611, 0.349)  # Euler XYZ radians (40, -35, 20 degrees)
+
+
+def add_sun(scene, name="Charcoal Sun", rotation=DRAWING_LIGHT):
     """A Sun light lighting from the upper left front (the usual drawing light)."""
     sun = bpy.data.objects.get(name)
     if sun is None:

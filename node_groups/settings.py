@@ -12,6 +12,7 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass, fields, replace
 
+from ..textures import validate
 from ..textures import CETSpec, Gamma, Operator, PiecewiseLinear, Step, operator_from_dict
 
 OPERATORS = ("gamma", "curve", "step")
@@ -23,20 +24,7 @@ STAGES = ("final", "shade", "enhanced", "grain")
 TEXTURE_SIZE = 512
 
 
-def _number(name, value, low, high, integer=False):
-    if isinstance(value, bool):
-        raise ValueError(f"{name} must be a number in [{low:g}, {high:g}], got {value!r}")
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number in [{low:g}, {high:g}], got {value!r}") from None
-    if not (math.isfinite(number) and low <= number <= high):
-        raise ValueError(f"{name} must be in [{low:g}, {high:g}], got {value!r}")
-    if integer:
-        if not number.is_integer():
-            raise ValueError(f"{name} must be a whole number in [{low:g}, {high:g}], got {value!r}")
-        return int(number)
-    return number
+_number = validate.number
 
 
 def _vector3(name, value, low, high):

@@ -144,7 +144,6 @@ def test_closure_dissolves_the_lit_silhouette(sphere, tmp_path):
 
 
 def test_sun_direction_follows_the_animated_sun(sphere, tmp_path):
-    import bpy
 
     from charcoal.charcoal_addon import api, scene_setup
 

@@ -16,49 +16,26 @@ import math
 
 import numpy as np
 
+from . import validate
 from .filters import gaussian_blur
 from .operators import Operator
 
-__all__ = ["cet", "grain_offsets", "MAX_SIZE"]
-
-MAX_SIZE = 4096
-
-
-def _check_size(name: str, value) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not 2 <= value <= MAX_SIZE:
-        raise ValueError(f"{name} must be an integer in [2, {MAX_SIZE}], got {value!r}")
-    return int(value)
-
-
-def _check_range(name: str, value, low: float, high: float) -> float:
-    try:
-        number = float(value)
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a number in [{low:g}, {high:g}], got {value!r}") from None
-    if not (math.isfinite(number) and low <= number <= high):
-        raise ValueError(f"{name} must be in [{low:g}, {high:g}], got {value!r}")
-    return number
-
-
-def check_seed(seed) -> int:
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"seed must be a non-negative integer, got {seed!r}")
-    return int(seed)
+__all__ = ["cet", "check_cet_params", "grain_offsets"]
 
 
 def check_cet_params(density, width, height, grain_size, blur, seed) -> tuple:
     """Validated, normalised CET parameters; ValueError names the first bad one."""
-    width = _check_size("width", width)
-    height = _check_size("height", height)
+    width = validate.size("width", width)
+    height = validate.size("height", height)
     if width * height >= 2**24:  # the float32 index math in cet() stays exact below this
         raise ValueError(f"width x height must be below {2**24} texels, got {width} x {height}")
     return (
-        _check_range("density", density, 0.0, 16.0),
+        validate.number("density", density, 0.0, 16.0),
         width,
         height,
-        _check_range("grain_size", grain_size, 1.0, 32.0),
-        _check_range("blur", blur, 0.0, 32.0),
-        check_seed(seed),
+        validate.number("grain_size", grain_size, 1.0, 32.0),
+        validate.number("blur", blur, 0.0, 32.0),
+        validate.seed(seed),
     )
 
 

@@ -19,22 +19,22 @@ import math
 
 import numpy as np
 
-from .cet import _check_range, _check_size, check_seed
+from . import validate
 
 __all__ = ["paper", "paper_height"]
 
 
 def check_paper_params(width, height, coarseness, light_angle, depth, seed) -> tuple:
     """Validated, normalised paper parameters; ValueError names the first bad one."""
-    width = _check_size("width", width)
-    height = _check_size("height", height)
+    width = validate.size("width", width)
+    height = validate.size("height", height)
     return (
         width,
         height,
-        _check_range("coarseness", coarseness, 0.5, min(width, height) / 8.0),
-        _check_range("light_angle", light_angle, -360.0, 360.0),
-        _check_range("depth", depth, 0.0, 1.0),
-        check_seed(seed),
+        validate.number("coarseness", coarseness, 0.5, min(width, height) / 8.0),
+        validate.number("light_angle", light_angle, -360.0, 360.0),
+        validate.number("depth", depth, 0.0, 1.0),
+        validate.seed(seed),
     )
 
 
