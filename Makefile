@@ -8,7 +8,7 @@ BPY_NEW ?= 5.3.0
 BPY_OLD ?= 4.2.23
 DEPS = numpy pillow pytest
 
-.PHONY: demo test test-new test-old bench build venvs clean
+.PHONY: demo test test-new test-old bench build venvs clean gallery
 
 demo: .venv/.ready
 	.venv/bin/charcoal demo --out out/demo
@@ -42,3 +42,6 @@ venvs: .venv/.ready .venv-4.2/.ready
 
 clean:
 	rm -rf .venv .venv-4.2 out build *.egg-info
+
+gallery: .venv/.ready
+	.venv/bin/charcoal gallery --out docs --models ../shared/models

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from . import texture_cache
+from . import paper, texture_cache
 
 
 def register():
@@ -12,4 +12,5 @@ def register():
 
 
 def unregister():
+    paper.remove_handler()
     texture_cache.forget_bank()

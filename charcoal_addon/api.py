@@ -16,10 +16,11 @@ from pathlib import Path
 import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
-from . import colour, compat, material as charcoal_material
+from ..node_groups.paper_compositor import PaperSettings
+from . import colour, compat, material as charcoal_material, paper as charcoal_paper
 from .messages import CharcoalError, info, warn
 
-__all__ = ["CharcoalSettings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
+__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
 
 DEFAULT_NAME = "Charcoal"
 
@@ -157,6 +158,31 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
         raise CharcoalError(str(error)) from None
     charcoal_material.configure(material, settings, scene or bpy.context.scene)
     return settings
+
+
+def add_paper(scene=None, **changes):
+    """Put the paper on the scene's frame (the compositor), or change it; returns its settings.
+
+    changes: strength (0..1), coarseness (pixels), light_angle (degrees), depth (0..1), tile.
+    """
+    scene = scene or bpy.context.scene
+    current = charcoal_paper.settings_of(scene) or PaperSettings()
+    try:
+        settings = current.updated(**changes)
+    except ValueError as error:
+        raise CharcoalError(str(error)) from None
+    charcoal_paper.add(scene, settings)
+    return settings
+
+
+def remove_paper(scene=None) -> bool:
+    """Take the paper off; the compositor links are restored. False if there was none."""
+    return charcoal_paper.remove(scene or bpy.context.scene)
+
+
+def paper_settings(scene=None):
+    """The scene's PaperSettings, or None without paper."""
+    return charcoal_paper.settings_of(scene or bpy.context.scene)
 
 
 settings_of = charcoal_material.settings_of

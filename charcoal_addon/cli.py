@@ -77,6 +77,40 @@ def _cmd_render(args) -> int:
     return 0
 
 
+GALLERY_STYLES = ("light_sketch", "lightly_shaded", "smudged")
+GALLERY_MODELS = {"teapot": "teapot.obj", "bunny": "stanford-bunny.obj"}
+
+
+def _cmd_gallery(args) -> int:
+    """The README's pictures: the built-in scene, the models in the paper's styles, the bank."""
+    from .render_job import RenderJob, run_render_job
+
+    out = Path(args.out)
+    jobs = [RenderJob(mesh=None, output=out / f"default_{style}.png", preset=style, resolution=(480, 360),
+                      samples=args.samples, light="sun") for style in ("smudged", "light_sketch")]
+    models = Path(args.models) if args.models else None
+    for name, file in GALLERY_MODELS.items() if models else ():
+        if not (models / file).is_file():
+            print(f"charcoal: gallery: no {file} in {models}; skipped")
+            continue
+        jobs += [RenderJob(mesh=str(models / file), output=out / f"{name}_{style}.png", preset=style,
+                           resolution=(400, 320), samples=args.samples, light="sun") for style in GALLERY_STYLES]
+    for i, job in enumerate(jobs, 1):
+        print(f"charcoal: gallery {i} of {len(jobs)}: {run_render_job(job).name}", flush=True)
+    from ..textures import CETSpec, Gamma, PaperSpec, build_bank
+    from ..textures.bank import DEFAULT_COARSENESS, DEFAULT_DENSITIES, DEFAULT_GAMMAS
+    from ..textures.contact_sheet import contact_sheet
+
+    specs = [CETSpec(Gamma(g), d, 256, 256) for g in DEFAULT_GAMMAS for d in DEFAULT_DENSITIES]
+    specs += [PaperSpec(coarseness=c, width=256, height=256, seed=i) for i, c in enumerate(DEFAULT_COARSENESS)]
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as folder:
+        sheet = contact_sheet(build_bank(folder, specs), out / "contact_sheet.png")
+    print(f"charcoal: gallery: {len(jobs) + 1} pictures in {out} (contact sheet {sheet.name})")
+    return 0
+
+
 def _cmd_demo(args) -> int:
     """The main job on the built-in default: a charcoal drawing of the default scene."""
     out = Path(args.out)
@@ -88,7 +122,7 @@ def _cmd_demo(args) -> int:
 
     for preset in ("smudged", "light_sketch"):
         job = RenderJob(mesh=None, output=out / f"default_{preset}.png", preset=preset, resolution=(640, 480),
-                        samples=8, light="sun")
+                        samples=8, light="sun", paper={})
         print(f"charcoal: wrote {run_render_job(job)}")
     return 0
 
@@ -117,9 +151,19 @@ def add_render_options(parser) -> None:
     parser.add_argument("--grain-scale", type=_positive_float, help="pixels per CET texel")
     parser.add_argument("--stroke-angle", type=_positive_float, help="stroke direction, degrees")
     parser.add_argument("--stage", choices=STAGES, help="output stage (paper's Figure 2)")
-    parser.add_argument("--resolution", default="640x480", help="WIDTHxHEIGHT in pixels")
+    parser.add_argument("--resolution", help="WIDTHxHEIGHT in pixels (default 640x480; a .blend keeps its own)")
+    parser.add_argument("--frames", help="render frames FIRST-LAST (or one frame) to out_####.png")
+    parser.add_argument("--turntable", type=int, metavar="N", help="turn the model once over N frames")
+    parser.add_argument("--blend", help="open this .blend and draw its meshes (keeps its camera and lights)")
+    parser.add_argument("--collection", help="with --blend/--current-file: only the meshes of this collection")
+    parser.add_argument("--current-file", action="store_true",
+                        help="draw the file Blender has open (blender -b scene.blend --python ...)")
     parser.add_argument("--samples", type=int, default=8, help="EEVEE samples per pixel")
     parser.add_argument("--ortho", action="store_true", help="orthographic camera")
+    parser.add_argument("--paper", action=argparse.BooleanOptionalAction, default=True,
+                        help="emboss the paper on the frame (compositor); --no-paper for none")
+    parser.add_argument("--paper-strength", type=_positive_float, help="0 .. 1 (default 1)")
+    parser.add_argument("--paper-coarseness", type=_positive_float, help="paper tooth size in pixels (default 1.5)")
     parser.add_argument("--no-weld", dest="weld", action="store_false",
                         help="keep split vertices of imported meshes (welding smooths normals across seams)")
 
@@ -134,6 +178,11 @@ def build_parser() -> argparse.ArgumentParser:
     demo = commands.add_parser("demo", help="the main job on the built-in default")
     _add_bank_options(demo)
     demo.set_defaults(run=_cmd_demo)
+    gallery = commands.add_parser("gallery", help="render the README's pictures")
+    gallery.add_argument("--out", default="docs", help="folder for the pictures")
+    gallery.add_argument("--models", help="folder with teapot.obj and stanford-bunny.obj (../shared/models)")
+    gallery.add_argument("--samples", type=int, default=8)
+    gallery.set_defaults(run=_cmd_gallery)
     render = commands.add_parser("render", help="render a mesh file (or the built-in scene) in charcoal")
     add_render_options(render)
     render.set_defaults(run=_cmd_render)

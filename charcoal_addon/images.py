@@ -37,3 +37,27 @@ def _file_ok(image) -> bool:
         return bool(image.filepath) and os.path.isfile(bpy.path.abspath(image.filepath))
     except (OSError, ValueError):
         return False
+
+
+def frame_sized(tile_image, width: int, height: int, name: str):
+    """`tile_image` repeated over a width x height image, tiles centred on the frame centre as
+    the compositor centres an image. For Blender versions whose Translate node cannot wrap an
+    image past its own bounds (4.2)."""
+    import numpy as np
+
+    tw, th = tile_image.size
+    tile = np.empty(tw * th * 4, dtype=np.float32)
+    tile_image.pixels.foreach_get(tile)
+    tile = tile.reshape(th, tw, 4)
+    rows = (np.arange(height) - height // 2 + th // 2) % th
+    cols = (np.arange(width) - width // 2 + tw // 2) % tw
+    pixels = tile[rows[:, None], cols[None, :]]
+    image = bpy.data.images.get(name)
+    if image is None or tuple(image.size) != (width, height):
+        if image is not None:
+            bpy.data.images.remove(image)
+        image = bpy.data.images.new(name, width, height, alpha=True, float_buffer=True)
+        image.colorspace_settings.name = "Non-Color"  # before the pixels: see BLENDER_API.md
+    image.pixels.foreach_set(pixels.ravel())
+    image.update()
+    return image

@@ -10,6 +10,7 @@ from __future__ import annotations
 import bpy
 
 from ..node_groups.spec import GROUP_INPUT, GROUP_OUTPUT, GraphSpec, Ref, layout, signature
+from . import compat
 
 VERSION_KEY = "charcoal_version"
 
@@ -64,6 +65,20 @@ def tree_signature(tree) -> tuple:
     return nodes, links, ins, outs
 
 
+def expected_signature(spec: GraphSpec) -> tuple:
+    """signature(spec) as this Blender builds it: node types and socket names translated."""
+    nodes, links, ins, outs = signature(spec)
+    types = {n.name: compat.translate_node(spec.tree_type, n.type) for n in spec.nodes}
+
+    def key(node, socket):
+        version = types.get(node)
+        return version["sockets"].get(socket, socket) if version else socket
+
+    nodes = tuple(sorted((name, (types[name] or {"type": kind})["type"]) for name, kind in nodes))
+    links = tuple(sorted((a, key(a, x), b, key(b, y)) for a, x, b, y in links))
+    return nodes, links, ins, outs
+
+
 def _build_interface(tree, spec: GraphSpec) -> None:
     tree.interface.clear()
     for in_out, sockets in (("OUTPUT", spec.outputs), ("INPUT", spec.inputs)):
@@ -85,25 +100,36 @@ def _fill(tree, spec: GraphSpec) -> None:
     if spec.is_group:
         nodes[GROUP_INPUT] = tree.nodes.new("NodeGroupInput")
         nodes[GROUP_OUTPUT] = tree.nodes.new("NodeGroupOutput")
+    renamed = {}  # node name -> socket identifier map, where this Blender names them otherwise
     for node_spec in spec.nodes:
+        version = compat.translate_node(spec.tree_type, node_spec.type) or {"type": node_spec.type,
+                                                                             "sockets": {}, "props": {}}
         try:
-            node = tree.nodes.new(node_spec.type)
+            node = tree.nodes.new(version["type"])
         except RuntimeError as error:
-            raise BuildError(f"{spec.name}: cannot create a {node_spec.type}: {error}") from None
+            raise BuildError(f"{spec.name}: cannot create a {version['type']}: {error}") from None
         node.name = node_spec.name
         if node.name != node_spec.name:
             raise BuildError(f"{spec.name}: node name {node_spec.name!r} is taken")
         node.label = node_spec.label
+        sockets = renamed[node_spec.name] = version["sockets"]
         for prop, value in node_spec.props.items():  # first: properties change the sockets
-            setattr(node, prop, _resolve(value))
+            if prop in compat.NODE_OPTIONS:
+                compat.set_option(node, prop, value)
+                continue
+            prop = version["props"].get(prop, prop)
+            if prop is not None:
+                setattr(node, prop, _resolve(value))
         for key, value in node_spec.values.items():
-            _socket(node.inputs, key, f"{spec.name}/{node.name}").default_value = value
+            _socket(node.inputs, sockets.get(key, key), f"{spec.name}/{node.name}").default_value = value
         nodes[node_spec.name] = node
     for link in spec.links:
         source, target = nodes[link.from_node], nodes[link.to_node]
+        out_key = renamed.get(link.from_node, {}).get(link.from_socket, link.from_socket)
+        in_key = renamed.get(link.to_node, {}).get(link.to_socket, link.to_socket)
         tree.links.new(
-            _socket(source.outputs, link.from_socket, f"{spec.name}/{source.name}"),
-            _socket(target.inputs, link.to_socket, f"{spec.name}/{target.name}"),
+            _socket(source.outputs, out_key, f"{spec.name}/{source.name}"),
+            _socket(target.inputs, in_key, f"{spec.name}/{target.name}"),
         )
     for name, (x, y) in layout(spec).items():
         nodes[name].location = (x, y)
@@ -119,7 +145,7 @@ def ensure_group(spec: GraphSpec):
         tree = None
     if tree is None:
         tree = bpy.data.node_groups.new(spec.name, spec.tree_type)
-    elif tree.get(VERSION_KEY) == spec.version and tree_signature(tree) == signature(spec):
+    elif tree.get(VERSION_KEY) == spec.version and tree_signature(tree) == expected_signature(spec):
         return tree
     _build_interface(tree, spec)
     _fill(tree, spec)
@@ -131,7 +157,7 @@ def ensure_group(spec: GraphSpec):
 
 def ensure_tree(tree, spec: GraphSpec) -> bool:
     """Make a material's `tree` hold `spec`; True if it had to be rebuilt."""
-    if tree_signature(tree)[:2] == signature(spec)[:2]:
+    if tree_signature(tree)[:2] == expected_signature(spec)[:2]:
         return False
     _fill(tree, spec)
     return True

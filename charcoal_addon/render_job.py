@@ -1,15 +1,24 @@
-"""One `charcoal render` job: validated up front, then run in Blender."""
+"""One `charcoal render` job: validated up front, then run in Blender.
+
+A job draws one of: the built-in scene, a mesh file, an existing .blend (`blend`), or the file
+Blender already has open (`current_file`, for `blender -b scene.blend --python ...`). It renders
+one still, a frame range, or a turntable, printing progress per frame and a summary line.
+"""
 
 from __future__ import annotations
 
+import math
+import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..node_groups import PRESETS, CharcoalSettings
+from ..node_groups.paper_compositor import PaperSettings
 from .messages import CharcoalError
 
 SETTING_OPTIONS = ("operator", "gamma", "levels", "density", "smudge", "light", "grain_space", "grain_scale",
                    "stroke_angle", "stage")
+TURNTABLE = "Charcoal Turntable"
 
 
 def parse_resolution(text: str) -> tuple:
@@ -22,29 +31,74 @@ def parse_resolution(text: str) -> tuple:
     return width, height
 
 
+def parse_frames(text: str) -> tuple:
+    """'1-24' or '7' -> (first, last)."""
+    try:
+        parts = [int(p) for p in text.split("-", 1)] if not text.startswith("-") else None
+    except ValueError:
+        parts = None
+    if not parts or (len(parts) == 2 and parts[1] < parts[0]) or parts[0] < 0:
+        raise CharcoalError(f"frames must look like 1-24 (first-last, first <= last) or 7, got {text!r}")
+    return parts[0], parts[-1]
+
+
+def frame_path(output: Path, frame: int) -> Path:
+    """out.png -> out_0001.png; out_####.png -> out_0001.png (Blender's # padding)."""
+    stem = output.stem
+    if "#" in stem:
+        width = stem.count("#")
+        head, _, tail = stem.partition("#" * width)
+        return output.with_name(f"{head}{frame:0{width}d}{tail}{output.suffix}")
+    return output.with_name(f"{stem}_{frame:04d}{output.suffix}")
+
+
 @dataclass
 class RenderJob:
     mesh: str | None
     output: Path
     preset: str | None = None
     changes: dict = field(default_factory=dict)
-    resolution: tuple = (640, 480)
+    resolution: tuple | None = (640, 480)  # None: keep the .blend's own
     samples: int = 8
     ortho: bool = False
     weld: bool = True
     light: str | None = None
+    paper: dict | None = field(default_factory=dict)  # PaperSettings changes; None: no paper
+    frames: tuple | None = None  # (first, last)
+    turntable: int | None = None  # frames for one full turn
+    blend: str | None = None
+    collection: str | None = None
+    current_file: bool = False
 
     def __post_init__(self):
         if self.light is not None:
             self.changes = {**self.changes, "light": self.light}
         self.settings = self._settings()
-        if self.mesh is not None and not Path(self.mesh).expanduser().is_file():
-            raise CharcoalError(f"mesh file not found: {self.mesh}")
+        self.paper_settings = None
+        if self.paper is not None:
+            try:
+                self.paper_settings = PaperSettings().updated(**self.paper)
+            except ValueError as error:
+                raise CharcoalError(str(error)) from None
+        sources = [s for s in (self.mesh, self.blend) if s is not None] + (["open file"] if self.current_file else [])
+        if len(sources) > 1:
+            raise CharcoalError("give one of a mesh file, --blend FILE or --current-file")
+        for path in (self.mesh, self.blend):
+            if path is not None and not Path(path).expanduser().is_file():
+                raise CharcoalError(f"file not found: {path}")
+        if self.blend is not None and Path(self.blend).suffix.lower() != ".blend":
+            raise CharcoalError(f"--blend needs a .blend file, got {Path(self.blend).name}")
+        if self.collection is not None and self.mesh is not None:
+            raise CharcoalError("--collection selects meshes of a .blend (--blend or --current-file)")
         self.output = Path(self.output).expanduser().resolve()
         if self.output.suffix.lower() != ".png":
             raise CharcoalError(f"output must be a .png file, got {self.output.name}")
         if not 1 <= int(self.samples) <= 4096:
             raise CharcoalError(f"samples must be in [1, 4096], got {self.samples}")
+        if self.turntable is not None and not 2 <= self.turntable <= 3600:
+            raise CharcoalError(f"turntable must be 2 to 3600 frames, got {self.turntable}")
+        if self.turntable is not None and self.frames is not None:
+            raise CharcoalError("give --frames or --turntable, not both")
 
     def _settings(self) -> CharcoalSettings:
         base = PRESETS[self.preset] if self.preset else CharcoalSettings()
@@ -53,18 +107,45 @@ class RenderJob:
         except ValueError as error:
             raise CharcoalError(str(error)) from None
 
+    @property
+    def is_sequence(self) -> bool:
+        return self.frames is not None or self.turntable is not None
+
     @classmethod
     def from_args(cls, args) -> "RenderJob":
         changes = {k: getattr(args, k) for k in SETTING_OPTIONS if getattr(args, k, None) is not None}
+        paper = None
+        if args.paper:
+            paper = {k: v for k, v in (("strength", args.paper_strength), ("coarseness", args.paper_coarseness))
+                     if v is not None}
+        keep_resolution = (args.blend or args.current_file) and args.resolution is None
         return cls(mesh=args.mesh, output=Path(args.output), preset=args.preset, changes=changes,
-                   resolution=parse_resolution(args.resolution), samples=args.samples, ortho=args.ortho,
-                   weld=args.weld)
+                   resolution=None if keep_resolution else parse_resolution(args.resolution or "640x480"),
+                   samples=args.samples, ortho=args.ortho, weld=args.weld, paper=paper,
+                   frames=parse_frames(args.frames) if args.frames else None, turntable=args.turntable,
+                   blend=args.blend, collection=args.collection, current_file=args.current_file)
 
 
-def run_render_job(job: RenderJob) -> Path:
-    """Build the scene, apply the material, render; returns the PNG written."""
-    from . import api, scene_setup
+def _scene_and_objects(job: RenderJob):
+    import bpy
 
+    from . import scene_setup
+
+    if job.blend is not None or job.current_file:
+        if job.blend is not None:
+            bpy.ops.wm.open_mainfile(filepath=str(Path(job.blend).expanduser().resolve()))
+        scene = bpy.context.scene
+        if job.collection is not None:
+            collection = bpy.data.collections.get(job.collection)
+            if collection is None:
+                raise CharcoalError(f"no collection {job.collection!r} in {bpy.data.filepath or 'this file'}")
+            candidates = collection.all_objects
+        else:
+            candidates = scene.objects
+        objects = [o for o in candidates if o.type == "MESH"]
+        if not objects:
+            raise CharcoalError(f"no mesh objects to draw in {job.collection or scene.name!r}")
+        return scene, objects, False
     if job.mesh is None:
         scene, objects = scene_setup.default_scene()
     else:
@@ -72,17 +153,99 @@ def run_render_job(job: RenderJob) -> Path:
         objects = scene_setup.import_mesh(job.mesh)
         if job.weld:
             scene_setup.weld_and_smooth(objects)
-    scene.render.resolution_x, scene.render.resolution_y = job.resolution
-    scene.render.resolution_percentage = 100
-    scene_setup.paper_world(scene)
-    scene_setup.frame_camera(scene, objects, ortho=job.ortho)
+    return scene, objects, True
+
+
+def add_turntable(scene, objects, frames: int):
+    """Parent `objects` to an empty at their centre that turns once about Z over `frames`
+    frames (linear, so the frame after the last one would equal the first)."""
+    import bpy
+    from mathutils import Vector
+
+    centre = sum((o.matrix_world.translation for o in objects), Vector()) / len(objects)
+    pivot = bpy.data.objects.new(TURNTABLE, None)
+    scene.collection.objects.link(pivot)
+    pivot.location = centre
+    bpy.context.view_layer.update()
+    for obj in objects:
+        world = obj.matrix_world.copy()
+        obj.parent = pivot
+        obj.matrix_parent_inverse = pivot.matrix_world.inverted()
+        obj.matrix_world = world
+    first = scene.frame_start
+    pivot.rotation_euler = (0.0, 0.0, 0.0)
+    pivot.keyframe_insert("rotation_euler", index=2, frame=first)
+    pivot.rotation_euler = (0.0, 0.0, 2 * math.pi * (frames - 1) / frames)
+    pivot.keyframe_insert("rotation_euler", index=2, frame=first + frames - 1)
+    _make_linear(pivot)
+    scene.frame_end = first + frames - 1
+    return pivot
+
+
+def _make_linear(obj) -> None:
+    action = obj.animation_data.action
+    curves = getattr(action, "fcurves", None)
+    if curves is None:  # 5.x layered actions: the curves live in the action's channelbag
+        curves = [c for layer in action.layers for strip in layer.strips for bag in strip.channelbags
+                  for c in bag.fcurves]
+    for curve in curves:
+        for key in curve.keyframe_points:
+            key.interpolation = "LINEAR"
+
+
+def run_render_job(job: RenderJob) -> Path:
+    """Build or open the scene, apply the material, render; returns the (first) PNG written."""
+    from . import api, paper, scene_setup
+
+    scene, objects, built = _scene_and_objects(job)
+    if job.resolution is not None:
+        scene.render.resolution_x, scene.render.resolution_y = job.resolution
+        scene.render.resolution_percentage = 100
+    if built:
+        scene_setup.paper_world(scene)
+    if built or scene.camera is None:
+        scene_setup.frame_camera(scene, objects, ortho=job.ortho)
     settings = job.settings
+    lights = [o for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN"]
     if settings.light in ("sun", "scene") and not any(o.type == "LIGHT" for o in scene.objects):
-        sun = scene_setup.add_sun(scene)
-        if settings.light == "sun":
-            settings = settings.updated(sun=sun.name)
-    elif settings.light == "sun" and not settings.sun:
-        settings = settings.updated(sun=next(o.name for o in scene.objects if o.type == "LIGHT"))
+        lights = [scene_setup.add_sun(scene)]
+    if settings.light == "sun" and not settings.sun:
+        if not lights:
+            raise CharcoalError("light 'sun' needs a Sun light in the scene")
+        settings = settings.updated(sun=lights[0].name)
+    if job.turntable:
+        add_turntable(scene, objects, job.turntable)
+    api.apply(objects, settings, scene=scene)
+    if job.paper_settings is not None:
+        api.add_paper(scene, **job.paper_settings.to_dict())
     job.output.parent.mkdir(parents=True, exist_ok=True)
-    api.apply(objects, settings)
-    return api.render(job.output, scene=scene, samples=job.samples)
+    try:
+        if not job.is_sequence:
+            return api.render(job.output, scene=scene, samples=job.samples)
+        return render_sequence(job, scene)
+    finally:
+        paper.remove_handler()
+
+
+def render_sequence(job: RenderJob, scene) -> Path:
+    from . import api
+
+    if job.turntable:
+        first, last = scene.frame_start, scene.frame_start + job.turntable - 1
+    else:
+        first, last = job.frames
+    count = last - first + 1
+    start = time.perf_counter()
+    paths = []
+    for i, frame in enumerate(range(first, last + 1), 1):
+        began = time.perf_counter()
+        scene.frame_set(frame)
+        paths.append(api.render(frame_path(job.output, frame), scene=scene, samples=job.samples))
+        spent = time.perf_counter() - began
+        average = (time.perf_counter() - start) / i
+        print(f"charcoal: frame {i} of {count} (#{frame}) in {spent:.2f} s, {average:.2f} s/frame, "
+              f"{average * (count - i):.0f} s left", flush=True)
+    total = time.perf_counter() - start
+    print(f"charcoal: rendered {count} frame(s) {first}-{last} in {total:.1f} s ({total / count:.2f} s/frame) "
+          f"to {paths[0].parent}")
+    return paths[0]

@@ -100,10 +100,7 @@ def smudge_spec():
     # A drawing is designed in display values (the paper's framebuffer). Emission is scene
     # linear and the 'Standard' view transform applies the sRGB curve, so undo that curve
     # here: a display value d then lands in the PNG as round(255 d).
-    low = g.math("DIVIDE", display, 12.92, name="sRGB Linear Low")
-    high = g.math("POWER", g.math("DIVIDE", g.math("ADD", display, 0.055, name="sRGB Offset"), 1.055,
-                                  name="sRGB Scale"), 2.4, name="sRGB Linear High")
-    linear = g.mix(g.math("LESS_THAN", display, 0.04045, name="sRGB Is Low"), high, low, name="Scene Linear")
+    linear = g.srgb_to_linear(display, "sRGB")
     emission = g.add("ShaderNodeEmission", "Emission", Color=linear, Strength=1.0)
 
     g.output("Shader", emission["Emission"], type="SHADER")

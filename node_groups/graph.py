@@ -92,6 +92,23 @@ class Graph:
     def clamp(self, value, low=0.0, high=1.0, name: str | None = None, label: str = "") -> Out:
         return self.add("ShaderNodeClamp", name, {"clamp_type": "MINMAX"}, label, Value=value, Min=low, Max=high)["Result"]
 
+    def srgb_to_linear(self, display, prefix: str) -> Out:
+        """The sRGB transfer function's inverse (exact, piecewise), from Math nodes only so it
+        builds in shader and compositor trees alike."""
+        low = self.math("DIVIDE", display, 12.92, name=f"{prefix} Linear Low")
+        high = self.math("POWER", self.math("DIVIDE", self.math("ADD", display, 0.055, name=f"{prefix} Offset"),
+                                            1.055, name=f"{prefix} Scale"), 2.4, name=f"{prefix} Linear High")
+        is_low = self.math("LESS_THAN", display, 0.04045, name=f"{prefix} Is Low")
+        # high + is_low * (low - high): a select without a Mix node
+        return self.math("MULTIPLY_ADD", is_low, self.math("SUBTRACT", low, high, name=f"{prefix} Low Minus High"),
+                         high, name=f"{prefix} Linear")
+
+    def multiply_colors(self, a, b, name: str | None = None, label: str = "") -> Out:
+        """a x b per channel, unclamped (a Mix node in Multiply mode at factor 1)."""
+        node = self.add("ShaderNodeMix", name, {"data_type": "RGBA", "blend_type": "MULTIPLY", "clamp_result": False,
+                                                "clamp_factor": True}, label, Factor_Float=1.0, A_Color=a, B_Color=b)
+        return node["Result_Color"]
+
     def equals(self, value, target: float, name: str | None = None) -> Out:
         """1 where value rounds to `target` (menu-like float sockets), else 0."""
         return self.math("COMPARE", value, float(target), 0.5, name=name, label=f"Is {target:g}")

@@ -16,3 +16,7 @@ def bpy_module():
 
     bpy.ops.wm.read_homefile(app_template="")
     yield bpy
+    # Handlers left behind crash or hang some versions at exit (BLENDER_API.md).
+    from charcoal.charcoal_addon import paper
+
+    paper.remove_handler()

@@ -167,6 +167,128 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
     return rows
 
 
+def bench_paper() -> list[dict]:
+    """Compositing the paper at 1920 x 1080 against the same render without it."""
+    import bpy
+
+    from charcoal.charcoal_addon import api
+
+    scene, objects, sun, _ = _bench_scene("small")
+    scene.render.resolution_x, scene.render.resolution_y = 1920, 1080
+    api.apply(objects, light="sun", sun=sun.name)
+    without = _render_seconds(bpy, repeat=3)
+    api.add_paper(scene)
+    bpy.ops.render.render(write_still=False)  # first composite builds the group's shaders
+    with_paper = _render_seconds(bpy, repeat=3)
+    api.remove_paper(scene)
+    without = min(without, _render_seconds(bpy, repeat=2))
+    return [{"name": "render + paper compositing, 1920x1080", "seconds": with_paper, "baseline": "render alone",
+             "baseline_seconds": without, "ratio": with_paper / without,
+             "extra_seconds": with_paper - without}]
+
+
+def _read_png(path) -> np.ndarray:
+    import bpy
+
+    image = bpy.data.images.load(str(path), check_existing=False)
+    w, h = image.size
+    pixels = np.empty(w * h * 4, dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    bpy.data.images.remove(image)
+    return pixels.reshape(h, w, 4)[::-1]  # row 0 at the top
+
+
+def _vector_pass(bpy, scene, path) -> np.ndarray:
+    """Blender's vector pass of the current frame (pixels; x right, y up): routed to the
+    compositor output for one render, saved as a float EXR and read back."""
+    from charcoal.charcoal_addon import compat
+
+    tree = compat.compositor_tree(scene)
+    output = compat.compositor_output(tree)
+    layers = next(n for n in tree.nodes if n.bl_idname == "CompositorNodeRLayers")
+    old = output.inputs["Image"].links[0].from_socket if output.inputs["Image"].is_linked else None
+    settings = scene.render.image_settings
+    fmt, depth = settings.file_format, settings.color_depth
+    scene.view_layers[0].use_pass_vector = True
+    tree.links.new(layers.outputs["Vector"], output.inputs["Image"])
+    settings.file_format, settings.color_depth = "OPEN_EXR", "32"
+    scene.render.filepath = str(path)
+    bpy.ops.render.render(write_still=True)
+    settings.file_format, settings.color_depth = fmt, depth
+    if old is not None:
+        tree.links.new(old, output.inputs["Image"])
+    return _read_png(path)
+
+
+def _blur(image, sigma=2.0):
+    from charcoal.textures.filters import gaussian_blur
+
+    return gaussian_blur(image.astype(np.float32), sigma, wrap_rows=False, wrap_cols=False)
+
+
+def _warp_back(previous, vectors):
+    """previous(x + v(x)) by bilinear sampling: frame t seen from frame t+1's pixels."""
+    h, w = previous.shape
+    rows, cols = np.mgrid[0:h, 0:w].astype(np.float64)
+    r = np.clip(rows - vectors[..., 1], 0, h - 1.001)  # vector y points up, rows down
+    c = np.clip(cols + vectors[..., 0], 0, w - 1.001)
+    r0, c0 = r.astype(int), c.astype(int)
+    fr, fc = r - r0, c - c0
+    top = previous[r0, c0] * (1 - fc) + previous[r0, c0 + 1] * fc
+    bottom = previous[r0 + 1, c0] * (1 - fc) + previous[r0 + 1, c0 + 1] * fc
+    return top * (1 - fr) + bottom * fr
+
+
+def bench_temporal(frames_per_turn=72, frames=6, size=192) -> list[dict]:
+    """A bunny turntable in object-space and screen-space grain: frame-to-frame change, and the
+    error after warping the previous frame along Blender's vector pass (low = the grain moves
+    with the surface); the paper on the frame must not change at all."""
+    import tempfile
+
+    import bpy
+
+    from charcoal.charcoal_addon import api, scene_setup
+    from charcoal.charcoal_addon.render_job import add_turntable
+
+    rows = []
+    folder = Path(tempfile.mkdtemp(prefix="charcoal-temporal-"))
+    for space in ("object", "screen"):
+        scene = scene_setup.empty_scene()
+        objects = scene_setup.import_mesh(str(MODELS / "stanford-bunny.obj"))
+        scene_setup.weld_and_smooth(objects)
+        scene.render.resolution_x = scene.render.resolution_y = size
+        scene_setup.paper_world(scene)
+        scene_setup.frame_camera(scene, objects)
+        sun = scene_setup.add_sun(scene)
+        api.apply(objects, preset="lightly_shaded", light="sun", sun=sun.name, grain_space=space)
+        add_turntable(scene, objects, frames_per_turn)
+        api.add_paper(scene)
+        images, vectors = [], []
+        for frame in range(1, frames + 1):
+            scene.frame_set(frame)
+            images.append(_read_png(api.render(folder / f"{space}_{frame}.png", scene=scene, samples=4))[..., 0])
+            vectors.append(_vector_pass(bpy, scene, folder / f"{space}_{frame}.exr"))
+        api.remove_paper(scene)
+        plain = []  # without paper: white background marks what is model
+        for frame in (1, 2):
+            scene.frame_set(frame)
+            plain.append(_read_png(api.render(folder / f"{space}_plain_{frame}.png", scene=scene, samples=1))[..., 0])
+        raw, blurred, warped, paper_change = [], [], [], []
+        for t in range(frames - 1):
+            a, b = images[t], images[t + 1]
+            model = (plain[0] < 0.999) & (plain[1] < 0.999)
+            paper = (plain[0] >= 0.999) & (plain[1] >= 0.999)
+            raw.append(np.abs(b - a)[model].mean())
+            blurred.append(np.abs(_blur(b) - _blur(a))[model].mean())
+            warped.append(np.abs(b - _warp_back(a, vectors[t + 1]))[model].mean())
+            paper_change.append(np.abs(b - a)[paper].max())
+        rows.append({"name": f"turntable {space}-space grain: frame change", "seconds": 0.0,
+                     "value": float(np.mean(raw)), "blurred": float(np.mean(blurred)),
+                     "warp_error": float(np.mean(warped)), "paper_max_change": float(np.max(paper_change)),
+                     "degrees_per_frame": 360.0 / frames_per_turn})
+    return rows
+
+
 def print_table(rows: list[dict]) -> None:
     print(f"{'benchmark':48} {'seconds':>10} {'baseline s':>11} {'ratio':>7}  aim")
     for r in rows:
@@ -183,13 +305,20 @@ def main(argv=None) -> int:
     os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="charcoal-bench-"))
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", default="out/bench.json")
-    parser.add_argument("--only", choices=["textures", "material"], action="append")
+    parser.add_argument("--only", choices=["textures", "material", "paper", "temporal"], action="append")
     args = parser.parse_args(argv)
-    only = set(args.only or ["textures", "material"])
+    only = set(args.only or ["textures", "material", "paper", "temporal"])
     rows = bench_textures() if "textures" in only else []
     if "material" in only:
         rows += bench_material()
+    if "paper" in only:
+        rows += bench_paper()
+    temporal = bench_temporal() if "temporal" in only else []
     print_table(rows)
+    for r in temporal:
+        print(f"{r['name']:48} mean |I(t+1) - I(t)| {r['value']:.4f}, blurred {r['blurred']:.4f}, "
+              f"after warping along the vector pass {r['warp_error']:.4f}; paper max change {r['paper_max_change']:.4f}")
+    rows += temporal
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps({"machine": platform.platform(), "python": platform.python_version(),

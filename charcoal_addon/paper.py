@@ -1,0 +1,140 @@
+"""The paper on the frame: insert, change and remove the "Charcoal Paper" compositor group.
+
+Adding inserts the group between whatever fed the final output (Composite on 4.x, the group
+output on 5.x) and that output, keeping every other node of the user's compositor graph.
+Removing reconnects the two ends as they were. Adding twice is adding once.
+"""
+
+from __future__ import annotations
+
+import atexit
+import json
+
+import bpy
+
+from ..node_groups.paper_compositor import PAPER_IMAGE_NODE, PAPER_NODE, PaperSettings, paper_spec
+from . import compat, images
+from .messages import CharcoalError
+from .node_builder import ensure_group
+
+SETTINGS_KEY = "charcoal_paper"
+FRAME_IMAGE = "Charcoal Paper Frame"
+
+
+def _tree_and_output(scene, create=True):
+    tree = compat.compositor_tree(scene, create=create)
+    if tree is None:
+        return None, None
+    if tree.library is not None:
+        raise CharcoalError(f"the compositor of {scene.name!r} is linked from a library: make it local first")
+    output = compat.compositor_output(tree)
+    if output is None and create:
+        raise CharcoalError(f"the compositor of {scene.name!r} has no output node (Composite or Group Output)")
+    return tree, output
+
+
+def paper_node(scene):
+    tree = compat.compositor_tree(scene, create=False)
+    return tree.nodes.get(PAPER_NODE) if tree is not None else None
+
+
+def settings_of(scene) -> PaperSettings | None:
+    text = scene.get(SETTINGS_KEY)
+    return PaperSettings(**json.loads(text)) if text and paper_node(scene) else None
+
+
+def _frame_size(scene) -> tuple:
+    pct = scene.render.resolution_percentage / 100.0
+    return max(1, int(scene.render.resolution_x * pct)), max(1, int(scene.render.resolution_y * pct))
+
+
+def refresh_frame_image(scene) -> None:
+    """On versions that cannot wrap past an image, give the group a frame-sized paper."""
+    if compat.pick(compat.WRAP_TILES_PAST_IMAGE):
+        return
+    settings, node = settings_of(scene), paper_node(scene)
+    if settings is None or node is None:
+        return
+    tile = images.load_texture(settings.texture_spec())
+    frame = images.frame_sized(tile, *_frame_size(scene), name=FRAME_IMAGE)
+    group_image = node.node_tree.nodes[PAPER_IMAGE_NODE]
+    if group_image.image != frame:
+        group_image.image = frame
+
+
+@bpy.app.handlers.persistent
+def _render_pre(scene, *_):
+    if paper_node(scene) is not None:
+        refresh_frame_image(scene)
+
+
+def ensure_handler() -> None:
+    if not compat.pick(compat.WRAP_TILES_PAST_IMAGE) and _render_pre not in bpy.app.handlers.render_pre:
+        bpy.app.handlers.render_pre.append(_render_pre)
+        # A Python handler still registered when the bpy module shuts down crashes 4.2 at exit
+        # (scripts and the `charcoal` command); atexit runs first (last in, first out).
+        atexit.register(remove_handler)
+
+
+def remove_handler() -> None:
+    while _render_pre in bpy.app.handlers.render_pre:
+        bpy.app.handlers.render_pre.remove(_render_pre)
+
+
+def add(scene, settings: PaperSettings):
+    """Put the paper on `scene`'s frame (or update it); returns the group node."""
+    tree, output = _tree_and_output(scene)
+    group = ensure_group(paper_spec())
+    node = tree.nodes.get(PAPER_NODE)
+    if node is None:
+        node = tree.nodes.new("CompositorNodeGroup")
+        node.name = node.label = PAPER_NODE
+        node.node_tree = group
+        target = output.inputs["Image"]
+        source = target.links[0].from_socket if target.is_linked else None
+        if source is not None:
+            tree.links.new(source, node.inputs["Image"])
+        tree.links.new(node.outputs["Image"], target)
+        node.location = (output.location.x - 60, output.location.y - 220)
+    for name, value in settings.socket_values().items():
+        node.inputs[name].default_value = value
+    scene[SETTINGS_KEY] = json.dumps(settings.to_dict())
+    image = images.load_texture(settings.texture_spec())
+    if compat.pick(compat.WRAP_TILES_PAST_IMAGE):
+        if group.nodes[PAPER_IMAGE_NODE].image != image:
+            group.nodes[PAPER_IMAGE_NODE].image = image
+    else:
+        refresh_frame_image(scene)
+        ensure_handler()
+    show_in_viewports()
+    return node
+
+
+def remove(scene) -> bool:
+    """Take the paper off `scene`, reconnecting what it sat between. False if it had none."""
+    tree = compat.compositor_tree(scene, create=False)
+    node = tree.nodes.get(PAPER_NODE) if tree is not None else None
+    if node is None:
+        return False
+    source = node.inputs["Image"].links[0].from_socket if node.inputs["Image"].is_linked else None
+    targets = [link.to_socket for link in node.outputs["Image"].links]
+    tree.nodes.remove(node)
+    if source is not None:
+        for target in targets:
+            tree.links.new(source, target)
+    if SETTINGS_KEY in scene:
+        del scene[SETTINGS_KEY]
+    return True
+
+
+def show_in_viewports() -> int:
+    """Turn on the viewport compositor (camera view) in every 3D view; returns how many."""
+    count = 0
+    for screen in bpy.data.screens:
+        for area in screen.areas:
+            for space in area.spaces:
+                if space.type == "VIEW_3D" and hasattr(space.shading, "use_compositor"):
+                    if space.shading.use_compositor == "DISABLED":
+                        space.shading.use_compositor = "CAMERA"
+                    count += 1
+    return count
