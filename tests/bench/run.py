@@ -220,6 +220,19 @@ def _vector_pass(bpy, scene, path) -> np.ndarray:
     return _read_png(path)
 
 
+def _grow(mask, pixels=2):
+    """The mask dilated by `pixels` (edge pixels are anti-aliased differently per render)."""
+    out = mask.copy()
+    for _ in range(pixels):
+        grown = out.copy()
+        grown[1:] |= out[:-1]
+        grown[:-1] |= out[1:]
+        grown[:, 1:] |= out[:, :-1]
+        grown[:, :-1] |= out[:, 1:]
+        out = grown
+    return out
+
+
 def _blur(image, sigma=2.0):
     from charcoal.textures.filters import gaussian_blur
 
@@ -242,7 +255,10 @@ def _warp_back(previous, vectors):
 def bench_temporal(frames_per_turn=72, frames=6, size=192) -> list[dict]:
     """A bunny turntable in object-space and screen-space grain: frame-to-frame change, and the
     error after warping the previous frame along Blender's vector pass (low = the grain moves
-    with the surface); the paper on the frame must not change at all."""
+    with the surface); the paper on the frame must not change at all.
+
+    With the sun turning with the model the shade is fixed on the surface, which isolates where
+    the grain is anchored; with a fixed sun the shade, and so the CET row, changes too."""
     import tempfile
 
     import bpy
@@ -252,40 +268,48 @@ def bench_temporal(frames_per_turn=72, frames=6, size=192) -> list[dict]:
 
     rows = []
     folder = Path(tempfile.mkdtemp(prefix="charcoal-temporal-"))
-    for space in ("object", "screen"):
-        scene = scene_setup.empty_scene()
-        objects = scene_setup.import_mesh(str(MODELS / "stanford-bunny.obj"))
-        scene_setup.weld_and_smooth(objects)
-        scene.render.resolution_x = scene.render.resolution_y = size
-        scene_setup.paper_world(scene)
-        scene_setup.frame_camera(scene, objects)
-        sun = scene_setup.add_sun(scene)
-        api.apply(objects, preset="lightly_shaded", light="sun", sun=sun.name, grain_space=space)
-        add_turntable(scene, objects, frames_per_turn)
-        api.add_paper(scene)
-        images, vectors = [], []
-        for frame in range(1, frames + 1):
-            scene.frame_set(frame)
-            images.append(_read_png(api.render(folder / f"{space}_{frame}.png", scene=scene, samples=4))[..., 0])
-            vectors.append(_vector_pass(bpy, scene, folder / f"{space}_{frame}.exr"))
-        api.remove_paper(scene)
-        plain = []  # without paper: white background marks what is model
-        for frame in (1, 2):
-            scene.frame_set(frame)
-            plain.append(_read_png(api.render(folder / f"{space}_plain_{frame}.png", scene=scene, samples=1))[..., 0])
-        raw, blurred, warped, paper_change = [], [], [], []
-        for t in range(frames - 1):
-            a, b = images[t], images[t + 1]
-            model = (plain[0] < 0.999) & (plain[1] < 0.999)
-            paper = (plain[0] >= 0.999) & (plain[1] >= 0.999)
-            raw.append(np.abs(b - a)[model].mean())
-            blurred.append(np.abs(_blur(b) - _blur(a))[model].mean())
-            warped.append(np.abs(b - _warp_back(a, vectors[t + 1]))[model].mean())
-            paper_change.append(np.abs(b - a)[paper].max())
-        rows.append({"name": f"turntable {space}-space grain: frame change", "seconds": 0.0,
-                     "value": float(np.mean(raw)), "blurred": float(np.mean(blurred)),
-                     "warp_error": float(np.mean(warped)), "paper_max_change": float(np.max(paper_change)),
-                     "degrees_per_frame": 360.0 / frames_per_turn})
+    for light in ("turning", "fixed"):
+        for space in ("object", "screen"):
+            scene = scene_setup.empty_scene()
+            objects = scene_setup.import_mesh(str(MODELS / "stanford-bunny.obj"))
+            scene_setup.weld_and_smooth(objects)
+            scene.render.resolution_x = scene.render.resolution_y = size
+            scene_setup.paper_world(scene)
+            scene_setup.frame_camera(scene, objects)
+            sun = scene_setup.add_sun(scene)
+            api.apply(objects, preset="lightly_shaded", light="sun", sun=sun.name, grain_space=space)
+            pivot = add_turntable(scene, objects, frames_per_turn)
+            if light == "turning":
+                bpy.context.view_layer.update()
+                world = sun.matrix_world.copy()
+                sun.parent = pivot
+                sun.matrix_parent_inverse = pivot.matrix_world.inverted()
+                sun.matrix_world = world
+            api.add_paper(scene)
+            images, vectors, plain = [], [], []
+            for frame in range(1, frames + 1):
+                scene.frame_set(frame)
+                name = f"{light}_{space}_{frame}"
+                images.append(_read_png(api.render(folder / f"{name}.png", scene=scene, samples=4))[..., 0])
+                vectors.append(_vector_pass(bpy, scene, folder / f"{name}.exr"))
+            api.remove_paper(scene)  # without paper the white background marks what is model
+            for frame in range(1, frames + 1):
+                scene.frame_set(frame)
+                plain.append(_read_png(api.render(folder / f"plain_{frame}.png", scene=scene, samples=1))[..., 0])
+            raw, blurred, warped, paper_change = [], [], [], []
+            for t in range(frames - 1):
+                a, b = images[t], images[t + 1]
+                drawn = [plain[t] < 0.999, plain[t + 1] < 0.999]
+                model = ~_grow(~drawn[0]) & ~_grow(~drawn[1])  # inside the model in both frames
+                paper = ~_grow(drawn[0]) & ~_grow(drawn[1])  # clear of it in both
+                raw.append(np.abs(b - a)[model].mean())
+                blurred.append(np.abs(_blur(b) - _blur(a))[model].mean())
+                warped.append(np.abs(b - _warp_back(a, vectors[t + 1]))[model].mean())
+                paper_change.append(np.abs(b - a)[paper].max())
+            rows.append({"name": f"turntable, {light} sun, {space}-space grain", "seconds": 0.0,
+                         "value": float(np.mean(raw)), "blurred": float(np.mean(blurred)),
+                         "warp_error": float(np.mean(warped)), "paper_max_change": float(np.max(paper_change)),
+                         "degrees_per_frame": 360.0 / frames_per_turn})
     return rows
 
 
