@@ -45,3 +45,6 @@ clean:
 
 gallery: .venv/.ready
 	.venv/bin/charcoal gallery --out docs --models ../shared/models
+
+build: .venv/.ready
+	BLENDER_USER_RESOURCES=$$(mktemp -d) .venv/bin/charcoal build --out dist

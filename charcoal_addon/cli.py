@@ -77,6 +77,31 @@ def _cmd_render(args) -> int:
     return 0
 
 
+def _cmd_build(args) -> int:
+    """The extension zip, built and validated by Blender's own tooling (bl_pkg, inside bpy)."""
+    import contextlib
+    import io
+
+    import bpy  # noqa: F401 (makes bl_pkg importable)
+    import bl_pkg
+
+    root = Path(__file__).resolve().parent.parent
+    out = Path(args.out).resolve()
+    out.mkdir(parents=True, exist_ok=True)
+    log = io.StringIO()
+    with contextlib.redirect_stdout(log):
+        code = bl_pkg.cli_extension(["build", "--source-dir", str(root), "--output-dir", str(out)])
+    zips = sorted(out.glob("charcoal-*.zip"), key=lambda p: p.stat().st_mtime)
+    if code != 0 or not zips:
+        raise CommandError(f"extension build failed: {log.getvalue().strip().splitlines()[-1:]}")
+    with contextlib.redirect_stdout(log):
+        code = bl_pkg.cli_extension(["validate", str(zips[-1])])
+    if code != 0:
+        raise CommandError(f"built zip does not validate: {log.getvalue().strip().splitlines()[-1:]}")
+    print(f"charcoal: built and validated {zips[-1]}")
+    return 0
+
+
 GALLERY_STYLES = ("light_sketch", "lightly_shaded", "smudged")
 GALLERY_MODELS = {"teapot": "teapot.obj", "bunny": "stanford-bunny.obj"}
 
@@ -178,6 +203,9 @@ def build_parser() -> argparse.ArgumentParser:
     demo = commands.add_parser("demo", help="the main job on the built-in default")
     _add_bank_options(demo)
     demo.set_defaults(run=_cmd_demo)
+    build = commands.add_parser("build", help="build the extension zip (Blender's tooling) and validate it")
+    build.add_argument("--out", default="dist", help="folder for the zip")
+    build.set_defaults(run=_cmd_build)
     gallery = commands.add_parser("gallery", help="render the README's pictures")
     gallery.add_argument("--out", default="docs", help="folder for the pictures")
     gallery.add_argument("--models", help="folder with teapot.obj and stanford-bunny.obj (../shared/models)")

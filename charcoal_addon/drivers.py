@@ -8,8 +8,23 @@ Python script auto-execution.
 from __future__ import annotations
 
 
+def _same_driver(socket, index, expression, variables) -> bool:
+    tree = socket.id_data
+    data = tree.animation_data
+    if data is None:
+        return False
+    path = socket.path_from_id("default_value")
+    fcurve = data.drivers.find(path, index=max(index, 0))
+    if fcurve is None or fcurve.driver.expression != expression:
+        return False
+    have = [(v.name, v.targets[0].id_type, v.targets[0].id, v.targets[0].data_path) for v in fcurve.driver.variables]
+    return have == list(variables)
+
+
 def _drive(socket, index, expression, variables):
-    """variables: [(name, id_type, id, data_path)]"""
+    """variables: [(name, id_type, id, data_path)]. Leaves an identical driver as it is."""
+    if _same_driver(socket, index, expression, variables):
+        return None
     socket.driver_remove("default_value", index)
     fcurve = socket.driver_add("default_value", index)
     driver = fcurve.driver
@@ -44,6 +59,15 @@ def drive_frame_size(mapping_node, scene) -> None:
             ("size", "SCENE", scene, f"render.resolution_{axis}"),
             ("percent", "SCENE", scene, "render.resolution_percentage"),
         ])
+
+
+def drive_from_properties(material, driven) -> None:
+    """Group sockets := the material's "charcoal_<setting>" custom properties: plain ID
+    properties, so keys and drivers still play in a file opened without the add-on."""
+    nodes = material.node_tree.nodes
+    for prop, node, socket, expression in driven:
+        _drive(nodes[node].inputs[socket], -1, expression,
+               [("v", "MATERIAL", material, f'["charcoal_{prop}"]')])
 
 
 def clear_drivers(node) -> None:

@@ -29,6 +29,7 @@ def load_texture(spec):
         image.reload()
     image.colorspace_settings.name = "Non-Color"
     image["charcoal_texture"] = spec.name
+    image.pack()  # the PNG's own bytes: a saved .blend carries its textures (render farms)
     return image
 
 
@@ -45,6 +46,10 @@ def frame_sized(tile_image, width: int, height: int, name: str):
     image past its own bounds (4.2)."""
     import numpy as np
 
+    image = bpy.data.images.get(name)
+    if (image is not None and tuple(image.size) == (width, height) and image.get("charcoal_tile") == tile_image.name
+            and image.packed_file):
+        return image  # already this paper at this size
     tw, th = tile_image.size
     tile = np.empty(tw * th * 4, dtype=np.float32)
     tile_image.pixels.foreach_get(tile)
@@ -52,12 +57,14 @@ def frame_sized(tile_image, width: int, height: int, name: str):
     rows = (np.arange(height) - height // 2 + th // 2) % th
     cols = (np.arange(width) - width // 2 + tw // 2) % tw
     pixels = tile[rows[:, None], cols[None, :]]
-    image = bpy.data.images.get(name)
     if image is None or tuple(image.size) != (width, height):
         if image is not None:
             bpy.data.images.remove(image)
-        image = bpy.data.images.new(name, width, height, alpha=True, float_buffer=True)
+        # 8 bits are plenty for a relief, and pack as PNG (a float image packs as raw EXR).
+        image = bpy.data.images.new(name, width, height, alpha=True, float_buffer=False)
         image.colorspace_settings.name = "Non-Color"  # before the pixels: see BLENDER_API.md
     image.pixels.foreach_set(pixels.ravel())
     image.update()
+    image.pack()  # generated pixels are not saved otherwise: a worker without the add-on needs them
+    image["charcoal_tile"] = tile_image.name
     return image

@@ -13,7 +13,7 @@ import bpy
 
 from ..node_groups import CharcoalSettings, enhance_spec, material_spec, smudge_spec
 from ..node_groups.charcoal_material import CURVE_NODE, IMAGE_NODE, MAPPING_NODE, SUN_NODE
-from . import compat, drivers, images
+from . import compat, drivers, images, properties
 from .messages import CharcoalError
 from .node_builder import ensure_group, ensure_tree
 
@@ -30,9 +30,19 @@ def is_charcoal(material) -> bool:
 
 
 def settings_of(material) -> CharcoalSettings:
+    """The material's settings, with the animatable ones as they stand now (keys, drivers,
+    panel edits change the custom properties) and the curve as its node holds it."""
     if not is_charcoal(material):
         raise CharcoalError(f"material {material.name!r} is not a Charcoal material")
-    return CharcoalSettings.from_dict(json.loads(material[SETTINGS_KEY]))
+    data = json.loads(material[SETTINGS_KEY])
+    data.update(properties.driven_values(material))
+    curve = material.node_tree.nodes.get(CURVE_NODE) if material.node_tree else None
+    if curve is not None:
+        data["curve"] = [tuple(round(c, 6) for c in p.location) for p in curve.mapping.curves[0].points]
+    try:
+        return CharcoalSettings.from_dict(data)
+    except ValueError:  # a hand edit outside the ranges: the stored settings still hold
+        return CharcoalSettings.from_dict(json.loads(material[SETTINGS_KEY]))
 
 
 def _sun_object(settings: CharcoalSettings):
@@ -100,4 +110,6 @@ def configure(material, settings: CharcoalSettings, scene) -> bool:
     if settings.grain_space == "screen":
         drivers.drive_frame_size(nodes[MAPPING_NODE], scene)
     material[SETTINGS_KEY] = json.dumps(settings.to_dict(), sort_keys=True)
+    properties.write_settings(material, settings)  # custom properties + drivers: always
+    drivers.drive_from_properties(material, properties.DRIVEN)
     return rebuilt

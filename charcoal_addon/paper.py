@@ -17,7 +17,7 @@ from . import compat, images
 from .messages import CharcoalError
 from .node_builder import ensure_group
 
-SETTINGS_KEY = "charcoal_paper"
+SETTINGS_KEY = "charcoal_paper_settings"  # not "charcoal_paper": that is the PropertyGroup
 FRAME_IMAGE = "Charcoal Paper Frame"
 
 

@@ -1,0 +1,251 @@
+"""Operators: apply Charcoal, presets, the paper, previews. Each has a poll with a reason,
+supports undo, and reports what it did; all are found by F3 search (their bl_label)."""
+
+from __future__ import annotations
+
+import bpy
+
+from ..node_groups import PRESETS
+from .messages import CharcoalError
+
+PRESET_ITEMS = [("NONE", "Current Settings", "Keep the active material's settings (or the defaults)")] + [
+    (name, name.replace("_", " ").title(), f"The {name.replace('_', ' ')} style") for name in PRESETS
+]
+
+
+def _selected_meshes(context):
+    return [o for o in context.selected_objects if o.type == "MESH"]
+
+
+def active_charcoal_material(context):
+    from . import api
+
+    obj = context.active_object
+    mat = obj.active_material if obj is not None else None
+    return mat if api.is_charcoal(mat) else None
+
+
+class CHARCOAL_OT_apply_material(bpy.types.Operator):
+    """Give the selected meshes a Charcoal material"""
+
+    bl_idname = "charcoal.apply_material"
+    bl_label = "Apply Charcoal"
+    bl_options = {"REGISTER", "UNDO"}
+
+    preset: bpy.props.EnumProperty(name="Style", items=PRESET_ITEMS, default="NONE")
+    shared: bpy.props.BoolProperty(name="One Shared Material", default=True,
+                                   description="One material for all (off: one each, for different styles)")
+
+    @classmethod
+    def poll(cls, context):
+        if not _selected_meshes(context):
+            cls.poll_message_set("Select one or more mesh objects")
+            return False
+        return True
+
+    def execute(self, context):
+        from . import api
+
+        meshes = _selected_meshes(context)
+        current = active_charcoal_material(context)
+        kwargs = {"preset": self.preset} if self.preset != "NONE" else (
+            {"settings": api.settings_of(current)} if current else {})
+        try:
+            if self.shared:
+                name = current.name if current and self.preset == "NONE" else api.DEFAULT_NAME
+                materials = [api.apply(meshes, name=name, **kwargs)]
+            else:
+                materials = api.apply_each(meshes, **kwargs)
+        except CharcoalError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"Charcoal on {len(meshes)} object(s), {len(materials)} material(s)")
+        return {"FINISHED"}
+
+
+class _NeedsCharcoalMaterial:
+    @classmethod
+    def poll(cls, context):
+        if active_charcoal_material(context) is None:
+            cls.poll_message_set("The active object has no Charcoal material")
+            return False
+        return True
+
+
+class CHARCOAL_OT_apply_preset(_NeedsCharcoalMaterial, bpy.types.Operator):
+    """Set the active Charcoal material to a built-in style"""
+
+    bl_idname = "charcoal.apply_preset"
+    bl_label = "Charcoal Style"
+    bl_options = {"REGISTER", "UNDO"}
+
+    preset: bpy.props.EnumProperty(name="Style", items=PRESET_ITEMS[1:])
+
+    def execute(self, context):
+        return _apply_style(self, context, self.preset)
+
+
+def _apply_style(operator, context, name):
+    from . import styles
+
+    material = active_charcoal_material(context)
+    try:
+        styles.apply(material, name)
+    except CharcoalError as error:
+        operator.report({"ERROR"}, str(error))
+        return {"CANCELLED"}
+    operator.report({"INFO"}, f"{material.name}: style {name.replace('_', ' ')}")
+    return {"FINISHED"}
+
+
+class CHARCOAL_OT_style_load(_NeedsCharcoalMaterial, bpy.types.Operator):
+    """Set the active Charcoal material to one of your saved styles"""
+
+    bl_idname = "charcoal.style_load"
+    bl_label = "Load Charcoal Style"
+    bl_options = {"REGISTER", "UNDO"}
+
+    name: bpy.props.StringProperty(name="Style")
+
+    def execute(self, context):
+        return _apply_style(self, context, self.name)
+
+
+class CHARCOAL_OT_style_save(_NeedsCharcoalMaterial, bpy.types.Operator):
+    """Save the active Charcoal material's look as a style of your own"""
+
+    bl_idname = "charcoal.style_save"
+    bl_label = "Save Charcoal Style"
+
+    name: bpy.props.StringProperty(name="Name", default="My Style")
+
+    def invoke(self, context, event):
+        return context.window_manager.invoke_props_dialog(self)
+
+    def execute(self, context):
+        from . import api, styles
+
+        try:
+            path = styles.save(self.name.strip(), api.settings_of(active_charcoal_material(context)))
+        except CharcoalError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        self.report({"INFO"}, f"Style {self.name!r} saved to {path}")
+        return {"FINISHED"}
+
+
+class CHARCOAL_OT_style_remove(bpy.types.Operator):
+    """Delete one of your saved styles"""
+
+    bl_idname = "charcoal.style_remove"
+    bl_label = "Remove Charcoal Style"
+
+    name: bpy.props.StringProperty(name="Style")
+
+    def execute(self, context):
+        from . import styles
+
+        if styles.remove(self.name):
+            self.report({"INFO"}, f"Style {self.name!r} removed")
+            return {"FINISHED"}
+        self.report({"WARNING"}, f"No saved style {self.name!r}")
+        return {"CANCELLED"}
+
+
+class CHARCOAL_MT_styles(bpy.types.Menu):
+    bl_label = "Charcoal Styles"
+
+    def draw(self, context):
+        from . import styles
+
+        layout = self.layout
+        for name in PRESETS:
+            layout.operator("charcoal.apply_preset", text=name.replace("_", " ").title()).preset = name
+        saved = styles.user_styles()
+        if saved:
+            layout.separator()
+            for name in saved:
+                layout.operator("charcoal.style_load", text=name).name = name
+
+
+def menu_entry(self, context):
+    """In Object > Charcoal, so F3 search finds the operators (it searches menus)."""
+    self.layout.separator()
+    self.layout.operator("charcoal.apply_material", icon="MATERIAL")
+    self.layout.operator("charcoal.paper", text="Add Charcoal Paper").action = "ADD"
+
+
+class CHARCOAL_OT_paper(bpy.types.Operator):
+    """Put the paper on the frame, or take it off (compositor)"""
+
+    bl_idname = "charcoal.paper"
+    bl_label = "Charcoal Paper"
+    bl_options = {"REGISTER", "UNDO"}
+
+    action: bpy.props.EnumProperty(items=[("ADD", "Add", "Emboss the paper on the frame"),
+                                          ("REMOVE", "Remove", "Take the paper off")])
+
+    @classmethod
+    def poll(cls, context):
+        if context.scene is None:
+            cls.poll_message_set("No scene")
+            return False
+        return True
+
+    def execute(self, context):
+        from . import api
+
+        try:
+            if self.action == "ADD":
+                settings = api.add_paper(context.scene)
+                self.report({"INFO"}, f"Paper on the frame (strength {settings.strength:g})")
+            elif api.remove_paper(context.scene):
+                self.report({"INFO"}, "Paper removed; compositor links restored")
+            else:
+                self.report({"INFO"}, "This scene has no paper")
+        except CharcoalError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        return {"FINISHED"}
+
+
+class _ViewportRender:
+    @classmethod
+    def poll(cls, context):
+        if context.area is None or context.area.type != "VIEW_3D":
+            cls.poll_message_set("Run it from a 3D viewport")
+            return False
+        if context.scene.camera is None:
+            cls.poll_message_set("The scene needs a camera")
+            return False
+        return True
+
+
+class CHARCOAL_OT_preview(_ViewportRender, bpy.types.Operator):
+    """Render the viewport (fast, what EEVEE shows) as a preview of the drawing"""
+
+    bl_idname = "charcoal.preview"
+    bl_label = "Charcoal Preview Render"
+
+    def execute(self, context):
+        bpy.ops.render.opengl("INVOKE_DEFAULT", view_context=True)
+        self.report({"INFO"}, "Viewport preview rendered")
+        return {"FINISHED"}
+
+
+class CHARCOAL_OT_playblast(_ViewportRender, bpy.types.Operator):
+    """Render the frame range from the viewport (a playblast) to the output path"""
+
+    bl_idname = "charcoal.playblast"
+    bl_label = "Charcoal Playblast"
+
+    def execute(self, context):
+        bpy.ops.render.opengl("INVOKE_DEFAULT", animation=True, view_context=True)
+        scene = context.scene
+        self.report({"INFO"}, f"Playblast of frames {scene.frame_start}-{scene.frame_end} to {scene.render.filepath}")
+        return {"FINISHED"}
+
+
+classes = (CHARCOAL_OT_apply_material, CHARCOAL_OT_apply_preset, CHARCOAL_OT_style_load, CHARCOAL_OT_style_save,
+           CHARCOAL_OT_style_remove, CHARCOAL_MT_styles, CHARCOAL_OT_paper, CHARCOAL_OT_preview,
+           CHARCOAL_OT_playblast)
