@@ -32,13 +32,15 @@ def _settings(settings=None, preset=None, changes=None) -> CharcoalSettings:
         if preset not in PRESETS:
             raise CharcoalError(f"preset must be one of {', '.join(PRESETS)}; got {preset!r}")
         settings = PRESETS[preset]
-    if isinstance(settings, dict):
-        settings = CharcoalSettings.from_dict(settings)
-    settings = settings or CharcoalSettings()
-    if not isinstance(settings, CharcoalSettings):
-        raise CharcoalError(f"settings must be CharcoalSettings or a dict, got {type(settings).__name__}")
     try:
-        return settings.updated(**(changes or {}))
+        if isinstance(settings, dict):
+            settings = CharcoalSettings.from_dict(settings)
+        settings = settings or CharcoalSettings()
+        if not isinstance(settings, CharcoalSettings):
+            raise CharcoalError(f"settings must be CharcoalSettings or a dict, got {type(settings).__name__}")
+        return settings.updated(**(changes or {})).with_pinned_texture()
+    except CharcoalError:
+        raise
     except ValueError as error:
         raise CharcoalError(str(error)) from None
 
@@ -66,17 +68,21 @@ def _meshes(objects) -> list:
 def pixels_per_unit(scene, point) -> float:
     """Pixels that one world unit covers at `point`, seen through the scene's camera."""
     camera = scene.camera
-    width = scene.render.resolution_x * scene.render.resolution_percentage / 100.0
     if camera is None:
         return 100.0
+    pct = scene.render.resolution_percentage / 100.0
+    width, height = scene.render.resolution_x * pct, scene.render.resolution_y * pct
     data = camera.data
+    # The sensor (or ortho scale) spans the fitted side: the larger one for AUTO.
+    fit = data.sensor_fit if data.sensor_fit != "AUTO" else ("HORIZONTAL" if width >= height else "VERTICAL")
+    pixels = width if fit == "HORIZONTAL" else height
     if data.type == "ORTHO":
-        world_width = data.ortho_scale
+        extent = data.ortho_scale
     else:
         depth = -(camera.matrix_world.inverted() @ point).z
         sensor = data.sensor_height if data.sensor_fit == "VERTICAL" else data.sensor_width
-        world_width = max(depth, 1e-6) * sensor / data.lens
-    return width / world_width
+        extent = max(depth, 1e-6) * sensor / data.lens
+    return pixels / extent
 
 
 def object_grain_plane(scene, obj) -> tuple:
@@ -91,7 +97,7 @@ def object_grain_plane(scene, obj) -> tuple:
     return tuple(rotation.to_euler("XYZ")), scale
 
 
-def _resolve_grain_space(settings: CharcoalSettings, meshes, changes) -> CharcoalSettings:
+def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> CharcoalSettings:
     if settings.grain_space == "uv":
         missing = [o.name for o in meshes if not o.data.uv_layers]
         if missing:
@@ -100,7 +106,7 @@ def _resolve_grain_space(settings: CharcoalSettings, meshes, changes) -> Charcoa
     if settings.grain_space == "object" and not {"object_plane", "object_scale"} & set(changes):
         # A shared material has one plane: the first object's (apply_each() for one each).
         bpy.context.view_layer.update()  # scripts may have moved things since the last update
-        plane, scale = object_grain_plane(bpy.context.scene, meshes[0])
+        plane, scale = object_grain_plane(scene, meshes[0])
         settings = settings.updated(object_plane=plane, object_scale=scale)
     return settings
 
@@ -130,7 +136,7 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     """
     scene = scene or bpy.context.scene
     meshes = _meshes(objects)
-    chosen = _resolve_grain_space(_settings(settings, preset, changes), meshes, changes)
+    chosen = _resolve_grain_space(_settings(settings, preset, changes), meshes, changes, scene)
     charcoal_material.check(chosen)  # fail before creating anything
     mat = _material_named(name) or bpy.data.materials.new(name)
     charcoal_material.configure(mat, chosen, scene)
@@ -152,11 +158,16 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
     """Change settings of a Charcoal material in place; returns the new settings."""
     if not charcoal_material.is_charcoal(material):
         raise CharcoalError(f"{getattr(material, 'name', material)!r} is not a Charcoal material")
+    scene = scene or bpy.context.scene
     try:
-        settings = charcoal_material.settings_of(material).updated(**changes)
+        settings = charcoal_material.settings_of(material).updated(**changes).with_pinned_texture()
     except ValueError as error:
         raise CharcoalError(str(error)) from None
-    charcoal_material.configure(material, settings, scene or bpy.context.scene)
+    if "grain_space" in changes:  # the same fallback and framing as apply()
+        users = [o for o in scene.objects if o.type == "MESH" and any(s.material == material for s in o.material_slots)]
+        if users:
+            settings = _resolve_grain_space(settings, users, changes, scene)
+    charcoal_material.configure(material, settings, scene)
     return settings
 
 
@@ -196,24 +207,31 @@ is_charcoal = charcoal_material.is_charcoal
 def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE") -> Path:
     """Render the scene's camera view to a PNG at `filepath` with EEVEE (or 'CYCLES')."""
     scene = scene or bpy.context.scene
+    # Everything is checked before the scene is touched.
     if scene.camera is None:
         raise CharcoalError(f"scene {scene.name!r} has no camera to render from")
     if engine not in ("EEVEE", "CYCLES"):
         raise CharcoalError(f"engine must be EEVEE or CYCLES, got {engine!r}")
     path = Path(filepath).expanduser().resolve()
+    if path.suffix.lower() != ".png" or "#" in path.name:
+        raise CharcoalError(f"render writes a .png without '#' in its name, got {path.name}")
     if not path.parent.is_dir():
         raise CharcoalError(f"output folder {path.parent} does not exist")
+    if resolution is not None:
+        try:
+            width, height = (int(v) for v in resolution)
+        except (TypeError, ValueError):
+            raise CharcoalError(f"resolution must be (width, height), got {resolution!r}") from None
+        if not (1 <= width <= 16384 and 1 <= height <= 16384):
+            raise CharcoalError(f"resolution must be between 1 and 16384 pixels, got {width} x {height}")
+    if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or not 1 <= samples <= 4096):
+        raise CharcoalError(f"samples must be a whole number in [1, 4096], got {samples!r}")
     render_settings = scene.render
     render_settings.engine = compat.eevee_engine() if engine == "EEVEE" else "CYCLES"
     if resolution is not None:
-        width, height = resolution
-        if not (1 <= int(width) <= 16384 and 1 <= int(height) <= 16384):
-            raise CharcoalError(f"resolution must be between 1 and 16384 pixels, got {width} x {height}")
-        render_settings.resolution_x, render_settings.resolution_y = int(width), int(height)
+        render_settings.resolution_x, render_settings.resolution_y = width, height
         render_settings.resolution_percentage = 100
     if samples is not None:
-        if not 1 <= int(samples) <= 4096:
-            raise CharcoalError(f"samples must be in [1, 4096], got {samples}")
         if engine == "EEVEE":
             scene.eevee.taa_render_samples = int(samples)
         else:

@@ -35,6 +35,8 @@ def _write_bank(out: Path, args) -> "object":
     from ..textures import CETSpec, Gamma, PaperSpec, build_bank
     from ..textures.bank import DEFAULT_COARSENESS, DEFAULT_DENSITIES, DEFAULT_GAMMAS
 
+    if not 32 <= args.size <= 4096:
+        raise CommandError(f"--size must be 32 to 4096 texels (the coarsest paper needs 32), got {args.size}")
     try:
         gammas = args.gamma or list(DEFAULT_GAMMAS)
         densities = args.density or list(DEFAULT_DENSITIES)
@@ -156,7 +158,7 @@ def _add_bank_options(parser):
     parser.add_argument("--out", required=True, help="folder to write into (created if missing)")
     parser.add_argument("--gamma", type=_positive_float, action="append", help="operator gamma (repeatable)")
     parser.add_argument("--density", type=_positive_float, action="append", help="grain density (repeatable)")
-    parser.add_argument("--size", type=int, default=512, help="texture width and height in texels")
+    parser.add_argument("--size", type=int, default=512, help="texture width and height in texels (32-4096)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (same seed, same bytes)")
 
 
@@ -226,6 +228,12 @@ def main(argv=None) -> int:
         return EXIT_USAGE
     except ValueError as error:  # CharcoalError and the engine's own validation
         print(f"charcoal: error: {error}", file=sys.stderr)
+        return EXIT_USAGE
+    except ModuleNotFoundError as error:
+        if error.name not in ("bpy", "bl_pkg", "mathutils"):
+            raise
+        print("charcoal: error: this command needs Blender: pip install bpy, or run it inside Blender "
+              "(charcoal_addon/run_in_blender.py)", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print("charcoal: interrupted", file=sys.stderr)

@@ -44,8 +44,8 @@ def drive_sun_direction(node, sun) -> None:
     """Combine XYZ node := the sun's +Z axis in world space (light travels along -Z)."""
     for row, axis in enumerate("XYZ"):
         socket = node.inputs[axis]
-        socket.driver_remove("default_value")
         if sun is None:
+            socket.driver_remove("default_value")
             continue
         # RNA stores matrices column-major: matrix_world[2] is the Z axis column.
         _drive(socket, -1, "d", [("d", "OBJECT", sun, f"matrix_world[2][{row}]")])
@@ -70,7 +70,3 @@ def drive_from_properties(material, driven) -> None:
                [("v", "MATERIAL", material, f'["charcoal_{prop}"]')])
 
 
-def clear_drivers(node) -> None:
-    for socket in node.inputs:
-        if hasattr(socket, "default_value"):
-            socket.driver_remove("default_value")

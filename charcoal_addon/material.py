@@ -20,9 +20,9 @@ from .node_builder import ensure_group, ensure_tree
 SETTINGS_KEY = "charcoal_settings"
 
 
-def ensure_groups() -> None:
-    ensure_group(enhance_spec())
-    ensure_group(smudge_spec())
+def ensure_groups() -> bool:
+    """Build the shared groups; True if one had to be (re)built."""
+    return any([ensure_group(enhance_spec())[1], ensure_group(smudge_spec())[1]])
 
 
 def is_charcoal(material) -> bool:
@@ -34,15 +34,21 @@ def settings_of(material) -> CharcoalSettings:
     panel edits change the custom properties) and the curve as its node holds it."""
     if not is_charcoal(material):
         raise CharcoalError(f"material {material.name!r} is not a Charcoal material")
-    data = json.loads(material[SETTINGS_KEY])
-    data.update(properties.driven_values(material))
+    stored = json.loads(material[SETTINGS_KEY])
+    live = {**stored, **properties.driven_values(material)}
     curve = material.node_tree.nodes.get(CURVE_NODE) if material.node_tree else None
     if curve is not None:
-        data["curve"] = [tuple(round(c, 6) for c in p.location) for p in curve.mapping.curves[0].points]
-    try:
-        return CharcoalSettings.from_dict(data)
-    except ValueError:  # a hand edit outside the ranges: the stored settings still hold
-        return CharcoalSettings.from_dict(json.loads(material[SETTINGS_KEY]))
+        live["curve"] = [tuple(round(c, 6) for c in p.location) for p in curve.mapping.curves[0].points]
+    # Take each live value that is valid on its own (a curve dragged out of order, say, keeps
+    # the stored curve but not the stored gamma).
+    settings = CharcoalSettings.from_dict(stored)
+    for name, value in live.items():
+        if value != stored.get(name):
+            try:
+                settings = settings.updated(**CharcoalSettings.from_dict({**stored, name: value}).to_dict())
+            except ValueError:
+                print(f"charcoal: {material.name}: ignoring an invalid {name} ({value!r})")
+    return settings
 
 
 def _sun_object(settings: CharcoalSettings):
@@ -92,7 +98,11 @@ def configure(material, settings: CharcoalSettings, scene) -> bool:
                             f"make it local to change it")
     sun = _sun_object(settings)
     spec = material_spec(settings)
-    ensure_groups()
+    if ensure_groups():
+        # A rebuilt group has a new interface: every other charcoal material relinks to it.
+        for other in bpy.data.materials:
+            if other != material and other.library is None and is_charcoal(other) and other.node_tree:
+                configure(other, settings_of(other), scene)
     compat.ensure_material_nodes(material)
     tree = material.node_tree
     rebuilt = ensure_tree(tree, spec)

@@ -1,19 +1,15 @@
-"""User-facing messages from the API: printed for scripts, kept for operators to report."""
+"""User-facing messages from the API (printed: scripts and the command line read them)."""
 
 from __future__ import annotations
 
 import sys
 
-history: list = []
-
 
 def info(text: str) -> None:
-    history.append(("INFO", text))
     print(f"charcoal: {text}")
 
 
 def warn(text: str) -> None:
-    history.append(("WARNING", text))
     print(f"charcoal: warning: {text}", file=sys.stderr)
 
 

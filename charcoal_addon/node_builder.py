@@ -11,6 +11,7 @@ import bpy
 
 from ..node_groups.spec import GROUP_INPUT, GROUP_OUTPUT, GraphSpec, Ref, layout, signature
 from . import compat
+from .messages import CharcoalError
 
 VERSION_KEY = "charcoal_version"
 
@@ -135,24 +136,25 @@ def _fill(tree, spec: GraphSpec) -> None:
         nodes[name].location = (x, y)
 
 
-def ensure_group(spec: GraphSpec):
-    """The node group of `spec`, created or rebuilt only when missing, outdated or altered."""
+def ensure_group(spec: GraphSpec) -> tuple:
+    """(tree, built): the node group of `spec`, created or rebuilt only when missing, outdated
+    or altered."""
     tree = bpy.data.node_groups.get(spec.name)
     if tree is not None and tree.library is not None:
-        raise BuildError(f"node group {spec.name!r} is linked from a library and cannot be rebuilt")
+        raise CharcoalError(f"node group {spec.name!r} is linked from a library: make it local to rebuild it")
     if tree is not None and tree.bl_idname != spec.tree_type:
         tree.name = f"{spec.name} (old)"  # a user tree of another kind: keep it, make ours
         tree = None
     if tree is None:
         tree = bpy.data.node_groups.new(spec.name, spec.tree_type)
     elif tree.get(VERSION_KEY) == spec.version and tree_signature(tree) == expected_signature(spec):
-        return tree
+        return tree, False
     _build_interface(tree, spec)
     _fill(tree, spec)
     tree[VERSION_KEY] = spec.version
     if spec.description and hasattr(tree, "description"):
         tree.description = spec.description
-    return tree
+    return tree, True
 
 
 def ensure_tree(tree, spec: GraphSpec) -> bool:

@@ -145,7 +145,12 @@ class CHARCOAL_OT_style_remove(bpy.types.Operator):
     def execute(self, context):
         from . import styles
 
-        if styles.remove(self.name):
+        try:
+            removed = styles.remove(self.name)
+        except CharcoalError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+        if removed:
             self.report({"INFO"}, f"Style {self.name!r} removed")
             return {"FINISHED"}
         self.report({"WARNING"}, f"No saved style {self.name!r}")
@@ -166,6 +171,9 @@ class CHARCOAL_MT_styles(bpy.types.Menu):
             layout.separator()
             for name in saved:
                 layout.operator("charcoal.style_load", text=name).name = name
+            layout.separator()
+            for name in saved:
+                layout.operator("charcoal.style_remove", text=f"Remove {name}", icon="X").name = name
 
 
 def menu_entry(self, context):

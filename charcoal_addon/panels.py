@@ -53,8 +53,7 @@ def draw_settings(layout, context) -> None:
     box.label(text="Smudge and Light")
     _driven(box, material, "smudge", slider=True)
     box.prop(props, "light")
-    if props.light == "sun":
-        box.prop(props, "sun")
+    box.prop(props, "sun")  # always: picking the Sun first makes the switch to it work
     box.prop(props, "stage")
 
     box = layout.box()

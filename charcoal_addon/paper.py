@@ -84,7 +84,7 @@ def remove_handler() -> None:
 def add(scene, settings: PaperSettings):
     """Put the paper on `scene`'s frame (or update it); returns the group node."""
     tree, output = _tree_and_output(scene)
-    group = ensure_group(paper_spec())
+    group, _ = ensure_group(paper_spec())
     node = tree.nodes.get(PAPER_NODE)
     if node is None:
         node = tree.nodes.new("CompositorNodeGroup")

@@ -49,11 +49,20 @@ def _items(names, descriptions=None):
 
 
 def _on_change(self, context):
+    global _syncing
     if _syncing:
         return
     from . import api
 
     material = self.id_data
+    if self.light == "sun" and self.sun is None:  # the first Sun of the scene, so the switch works
+        sun = next((o for o in context.scene.objects if _sun_poll(None, o)), None)
+        if sun is not None:
+            _syncing = True
+            try:
+                self.sun = sun
+            finally:
+                _syncing = False
     try:
         api.configure(material, **settings_changes(self, api.settings_of(material)))
     except CharcoalError as error:

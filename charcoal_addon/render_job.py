@@ -8,6 +8,7 @@ one still, a frame range, or a turntable, printing progress per frame and a summ
 from __future__ import annotations
 
 import math
+import re
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -45,10 +46,10 @@ def parse_frames(text: str) -> tuple:
 def frame_path(output: Path, frame: int) -> Path:
     """out.png -> out_0001.png; out_####.png -> out_0001.png (Blender's # padding)."""
     stem = output.stem
-    if "#" in stem:
-        width = stem.count("#")
-        head, _, tail = stem.partition("#" * width)
-        return output.with_name(f"{head}{frame:0{width}d}{tail}{output.suffix}")
+    runs = list(re.finditer("#+", stem))
+    if runs:  # the last run of #, as Blender numbers frames
+        run = runs[-1]
+        return output.with_name(f"{stem[:run.start()]}{frame:0{len(run.group())}d}{stem[run.end():]}{output.suffix}")
     return output.with_name(f"{stem}_{frame:04d}{output.suffix}")
 
 
@@ -88,7 +89,7 @@ class RenderJob:
                 raise CharcoalError(f"file not found: {path}")
         if self.blend is not None and Path(self.blend).suffix.lower() != ".blend":
             raise CharcoalError(f"--blend needs a .blend file, got {Path(self.blend).name}")
-        if self.collection is not None and self.mesh is not None:
+        if self.collection is not None and self.blend is None and not self.current_file:
             raise CharcoalError("--collection selects meshes of a .blend (--blend or --current-file)")
         self.output = Path(self.output).expanduser().resolve()
         if self.output.suffix.lower() != ".png":
@@ -162,7 +163,10 @@ def add_turntable(scene, objects, frames: int):
     import bpy
     from mathutils import Vector
 
-    centre = sum((o.matrix_world.translation for o in objects), Vector()) / len(objects)
+    from .scene_setup import _world_points
+
+    points = _world_points(objects)  # imported meshes keep their origin at 0: use the geometry
+    centre = Vector(tuple((min(p[i] for p in points) + max(p[i] for p in points)) / 2 for i in range(3)))
     pivot = bpy.data.objects.new(TURNTABLE, None)
     scene.collection.objects.link(pivot)
     pivot.location = centre

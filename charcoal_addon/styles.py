@@ -45,21 +45,27 @@ def save(name: str, settings: CharcoalSettings) -> Path:
     return path
 
 
+def _checked(name: str) -> str:
+    if not NAME.match(name or ""):
+        raise CharcoalError(f"style name must be 1-63 letters, digits, spaces, - or _; got {name!r}")
+    return name
+
+
 def load(name: str) -> dict:
     """The look of a built-in or user style, as settings changes."""
     if name in PRESETS:
         return look(PRESETS[name])
-    path = folder() / f"{name}.json"
+    path = folder() / f"{_checked(name)}.json"
     try:
         data = json.loads(path.read_text())
         CharcoalSettings.from_dict(data)  # validate before anything changes
-    except (OSError, ValueError) as error:
+    except (OSError, ValueError, TypeError) as error:
         raise CharcoalError(f"style {name!r} cannot be read: {error}") from None
     return data
 
 
 def remove(name: str) -> bool:
-    path = folder() / f"{name}.json"
+    path = folder() / f"{_checked(name)}.json"
     if path.is_file():
         path.unlink()
         return True

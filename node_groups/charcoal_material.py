@@ -48,13 +48,11 @@ def _light_stage(g: Graph, light: str, geometry):
 def _grain_position(g: Graph, space: str):
     if space == "uv":
         source = g.add("ShaderNodeUVMap", "Grain UV")["UV"]
-        rotation = (0.0, 0.0, 0.0)
     else:
-        coords = g.add("ShaderNodeTexCoord", "Texture Coordinate")
-        source = coords["Window" if space == "screen" else "Object"]
-        rotation = (0.0, 0.0, 0.0)  # object space: settings.object_plane, a socket value
+        source = g.add("ShaderNodeTexCoord", "Texture Coordinate")["Window" if space == "screen" else "Object"]
+    # Rotation and scale are socket values: the object plane, the UV scale, or the driven frame size.
     return g.add("ShaderNodeMapping", MAPPING_NODE, {"vector_type": "POINT"}, "Grain Mapping (pixels)",
-                 Vector=source, Location=(0.0, 0.0, 0.0), Rotation=rotation, Scale=(1.0, 1.0, 1.0))["Vector"]
+                 Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
 
 def material_spec(settings: CharcoalSettings) -> GraphSpec:

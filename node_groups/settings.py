@@ -126,11 +126,14 @@ class CharcoalSettings:
         if unknown:
             raise ValueError(f"unknown setting(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}")
         data = dict(data)
-        if "curve" in data:
-            data["curve"] = tuple(tuple(p) for p in data["curve"])
-        for key in ("object_plane", "object_scale"):
-            if key in data:
-                data[key] = tuple(data[key])
+        try:
+            if "curve" in data:
+                data["curve"] = tuple(tuple(p) for p in data["curve"])
+            for key in ("object_plane", "object_scale"):
+                if key in data:
+                    data[key] = tuple(data[key])
+        except TypeError:
+            raise ValueError("curve must be (x, y) pairs and object_plane/object_scale 3 numbers") from None
         return cls(**data)
 
     def updated(self, **changes) -> "CharcoalSettings":
@@ -155,6 +158,13 @@ class CharcoalSettings:
         else:
             op = self.model_operator()
         return CETSpec(op, self.density, TEXTURE_SIZE, TEXTURE_SIZE, self.grain_size, self.blur, self.seed)
+
+    def with_pinned_texture(self) -> "CharcoalSettings":
+        """These settings with the CET's operator fixed to what it is now, so later changes of
+        the model's operator (a slider, a keyframe) move socket values only, never the image."""
+        if self.texture_operator is not None:
+            return self
+        return self.updated(texture_operator=self.texture_spec().operator.to_dict())
 
     def structure(self) -> tuple:
         """The settings that decide which nodes exist and how they link."""
@@ -189,6 +199,6 @@ PRESETS = {
     # The paper's styles (Figures 6 and 7): see README for which figure each follows.
     "light_sketch": CharcoalSettings(gamma=3.5, density=0.5, smudge=0.0),  # closure: left teapot
     "lightly_shaded": CharcoalSettings(gamma=2.0, density=1.0, smudge=0.35),  # missile, pig
-    "smudged": CharcoalSettings(gamma=2.5, density=2.0, smudge=1.0),  # bunny, venus
+    "smudged": CharcoalSettings(gamma=2.2, density=1.2, smudge=1.0),  # bunny, venus
     "toon": CharcoalSettings(operator="step", levels=2, density=1.0, smudge=1.0),  # section 6
 }

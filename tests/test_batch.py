@@ -91,7 +91,7 @@ def test_script_draws_the_open_file(tmp_path, bpy_module):
     "args, words",
     [(["render", "--frames", "9-3"], "frames"), (["render", "--turntable", "1"], "turntable"),
      (["render", "--blend", "nope.blend"], "not found"), (["render", "--frames", "1-2", "--turntable", "4"], "not both"),
-     (["render", "--collection", "X", "MESH"], "collection")],
+     (["render", "--collection", "X", "MESH"], "collection"), (["render", "--collection", "X"], "collection")],
 )
 def test_batch_options_are_validated(tmp_path, args, words):
     (tmp_path / "m.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
@@ -107,3 +107,4 @@ def test_frame_paths():
 
     assert frame_path(Path("/o/a.png"), 7).name == "a_0007.png"
     assert frame_path(Path("/o/a_###.png"), 7).name == "a_007.png"
+    assert frame_path(Path("/o/s#x##.png"), 7).name == "s#x07.png"  # the last run of #

@@ -99,6 +99,18 @@ def test_settings_reject_bad_values_with_the_name(changes, name):
         CharcoalSettings().updated(**changes)
 
 
+@pytest.mark.parametrize("data", [{"curve": [1, 2]}, {"object_plane": 5}, {"curve": "steep"}])
+def test_malformed_settings_dicts_are_value_errors(data):
+    with pytest.raises(ValueError):
+        CharcoalSettings.from_dict(data)
+
+
+def test_pinning_fixes_the_texture_operator():
+    pinned = CharcoalSettings(gamma=3.0).with_pinned_texture()
+    assert pinned.texture_operator == {"kind": "gamma", "gamma": 3.0}
+    assert pinned.updated(gamma=1.5).texture_spec().operator.gamma == 3.0  # the image stays
+
+
 def test_settings_round_trip_and_presets():
     for preset in PRESETS.values():
         assert CharcoalSettings.from_dict(preset.to_dict()) == preset

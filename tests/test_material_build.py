@@ -214,3 +214,13 @@ def test_cli_bad_input_is_one_line(tmp_path, args, words):
     assert len(errors) == 1 and words in errors[0], result.stderr[-1500:]
     assert "Traceback" not in result.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+def test_configure_to_uv_space_falls_back_like_apply(bpy_module, cube, capsys):
+    from charcoal.charcoal_addon import api
+
+    mat = api.apply([cube])
+    while cube.data.uv_layers:
+        cube.data.uv_layers.remove(cube.data.uv_layers[0])
+    assert api.configure(mat, grain_space="uv").grain_space == "object"
+    assert "falls back" in capsys.readouterr().err

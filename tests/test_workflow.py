@@ -161,7 +161,7 @@ def test_presets_reproduce_their_settings(addon, preset):
 
     mat = api.apply([addon.data.objects["Cube"]], preset=preset)
     got = api.settings_of(mat).to_dict()
-    want = PRESETS[preset].to_dict()
+    want = PRESETS[preset].with_pinned_texture().to_dict()  # the CET's operator is fixed when applied
     for placed in ("object_plane", "object_scale"):  # filled in from the camera when applied
         got.pop(placed), want.pop(placed)
     assert got == want
@@ -223,7 +223,7 @@ def test_saved_file_renders_identically_without_the_addon(addon, tmp_path):
     assert result.returncode == 0, result.stderr[-2000:]
     farm = image_array(tmp_path / "farm.png")
     assert np.array_equal(here, farm)
-    assert here.std() > 0.05  # a drawing, not an empty frame
+    assert here.max() - here.min() > 0.2  # a drawing, not an empty frame
 
 
 def test_load_handler_repairs_a_lost_texture(addon, tmp_path):
@@ -273,6 +273,8 @@ def test_user_style_round_trips_through_the_extension_folder(addon, tmp_path):
     assert styles.look(api.settings_of(mat)) == styles.look(saved)
     with pytest.raises(RuntimeError, match="style name"):
         bpy.ops.charcoal.style_save(name="../escape")
+    with pytest.raises(RuntimeError, match="style name"):
+        bpy.ops.charcoal.style_remove(name="../textures/bank")
     assert bpy.ops.charcoal.style_remove(name="Soft Vine") == {"FINISHED"}
     assert "Soft Vine" not in styles.user_styles()
 

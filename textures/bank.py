@@ -159,12 +159,6 @@ class Bank:
     def path(self, name: str) -> Path:
         return self.folder / self.entries[name].file
 
-    def find(self, spec) -> BankEntry:
-        """The entry built from exactly this spec (KeyError if the bank lacks it)."""
-        return self.entries[spec.name]
-
-    def of_kind(self, kind: str) -> list:
-        return [e for e in self.entries.values() if e.params["kind"] == kind]
 
 
 def _sha256(path: Path) -> str:

@@ -42,29 +42,6 @@ def _window(array: np.ndarray, axis: int, start: int, n: int) -> np.ndarray:
     return array[tuple(index)]  # a view: no copy per tap
 
 
-def convolve_axis(image: np.ndarray, kernel: np.ndarray, axis: int, wrap: bool) -> np.ndarray:
-    """Correlate `image` with a symmetric 1D `kernel` along `axis` (0 = rows, 1 = columns)."""
-    radius = len(kernel) // 2
-    if radius == 0:
-        return image * kernel[0]
-    padded = _pad(image, axis, radius, wrap)
-    n = image.shape[axis]
-    out = np.empty_like(image)
-    # Symmetric taps: add the mirrored pair first, then scale once (half the multiplies).
-    centre = _window(padded, axis, radius, n)
-    np.multiply(centre, kernel[radius], out=out)
-    scratch = np.empty_like(image)
-    for offset in range(1, radius + 1):
-        np.add(
-            _window(padded, axis, radius - offset, n),
-            _window(padded, axis, radius + offset, n),
-            out=scratch,
-        )
-        scratch *= kernel[radius + offset]
-        out += scratch
-    return out
-
-
 def _taps(rows: np.ndarray, kernel: np.ndarray, axis: int, n: int, out: np.ndarray, scratch: np.ndarray) -> None:
     """out = sum_k kernel[k] * rows shifted by k along `axis` (rows already padded there)."""
     radius = len(kernel) // 2
