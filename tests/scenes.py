@@ -58,6 +58,19 @@ def sphere_normal_dot_view(size, ortho_scale):
     return np.sqrt(np.clip(1.0 - r2, 0.0, 1.0)), np.sqrt(r2)
 
 
+def link_material(bpy, folder, name):
+    """A material of `name` linked from a library .blend written in `folder` (read-only here)."""
+    library = folder / "library.blend"
+    local = bpy.data.materials.new(name)
+    bpy.data.libraries.write(str(library), {local})
+    bpy.data.materials.remove(local)
+    with bpy.data.libraries.load(str(library), link=True) as (_, target):
+        target.materials = [name]
+    material = bpy.data.materials[name]
+    assert material.library is not None
+    return material
+
+
 def render(tmp_path, name, scene=None, samples=1):
     from charcoal.charcoal_addon import api
 
@@ -88,5 +101,5 @@ def block_means(image: np.ndarray, block: int) -> np.ndarray:
     return image[:h, :w].reshape(h // block, block, w // block, block).mean(axis=(1, 3))
 
 
-__all__ = ["image_array", "sphere_scene", "sphere_normal_dot_view", "render", "sun_rotation_towards",
+__all__ = ["image_array", "link_material", "sphere_scene", "sphere_normal_dot_view", "render", "sun_rotation_towards",
            "high_frequency_energy", "rank_correlation", "block_means", "math"]

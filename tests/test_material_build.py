@@ -131,17 +131,10 @@ def test_uv_space_uses_the_uv_map(bpy_module, cube):
 
 
 def test_linked_material_is_left_untouched(bpy_module, cube, tmp_path):
-    bpy = bpy_module
     from charcoal.charcoal_addon import api
+    from scenes import link_material
 
-    library = tmp_path / "library.blend"
-    linked = bpy.data.materials.new("Shared Charcoal")
-    bpy.data.libraries.write(str(library), {linked})
-    bpy.data.materials.remove(linked)
-    with bpy.data.libraries.load(str(library), link=True) as (source, target):
-        target.materials = ["Shared Charcoal"]
-    mat = bpy.data.materials["Shared Charcoal"]
-    assert mat.library is not None
+    mat = link_material(bpy_module, tmp_path, "Shared Charcoal")
     with pytest.raises(api.CharcoalError, match="linked"):
         api.apply([cube], name="Shared Charcoal")
     assert mat.node_tree is None or "Charcoal Enhance" not in mat.node_tree.nodes

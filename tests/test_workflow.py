@@ -124,13 +124,10 @@ def test_apply_operator_twice_changes_nothing(addon):
 
 
 def test_apply_operator_leaves_a_linked_material_alone(addon, tmp_path):
+    from scenes import link_material
+
     bpy = addon
-    library = tmp_path / "library.blend"
-    shared = bpy.data.materials.new("Charcoal")
-    bpy.data.libraries.write(str(library), {shared})
-    bpy.data.materials.remove(shared)
-    with bpy.data.libraries.load(str(library), link=True) as (_, target):
-        target.materials = ["Charcoal"]
+    link_material(bpy, tmp_path, "Charcoal")
     bpy.data.objects["Cube"].select_set(True)
     before = [s.material for s in bpy.data.objects["Cube"].material_slots]
     with pytest.raises(RuntimeError, match="linked"):  # the operator's ERROR report
