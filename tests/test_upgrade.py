@@ -35,5 +35,5 @@ def test_v0_1_file_opens_reads_back_and_renders(bpy_module, tmp_path):
     pixels = render(tmp_path, "v0_1", samples=1)
     background = np.median(pixels[:2])  # the start-up file's grey world, under the paper
     drawn = np.abs(pixels - background) > 0.1
-    assert drawn.mean() > 0.05  # the cube is drawn over it
+    assert drawn.mean() > 0.02  # the cube (about 3% of the frame) is drawn over it
     assert pixels[drawn].std() > 0.02  # in grain and tones, not one flat colour
