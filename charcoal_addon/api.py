@@ -17,7 +17,7 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from . import colour, compat, material as charcoal_material, paper as charcoal_paper, properties
+from . import colour, compat, material as charcoal_material, paper as charcoal_paper
 from .messages import CharcoalError, info, warn
 
 __all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
@@ -183,16 +183,13 @@ def add_paper(scene=None, **changes):
     except ValueError as error:
         raise CharcoalError(str(error)) from None
     charcoal_paper.add(scene, settings)
-    properties.write_paper(scene, settings)
     return settings
 
 
 def remove_paper(scene=None) -> bool:
     """Take the paper off; the compositor links are restored. False if there was none."""
     scene = scene or bpy.context.scene
-    removed = charcoal_paper.remove(scene)
-    properties.write_paper(scene, None)
-    return removed
+    return charcoal_paper.remove(scene)
 
 
 def paper_settings(scene=None):

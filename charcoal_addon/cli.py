@@ -11,6 +11,9 @@ import os
 import sys
 from pathlib import Path
 
+from ..node_groups import PRESETS
+from .options import add_paper_options, add_setting_options
+
 EXIT_USAGE = 2
 
 
@@ -23,7 +26,7 @@ class _Parser(argparse.ArgumentParser):
         raise CommandError(message)
 
 
-def _positive_float(text: str) -> float:
+def _float(text: str) -> float:
     try:
         value = float(text)
     except ValueError:
@@ -156,28 +159,17 @@ def _cmd_demo(args) -> int:
 
 def _add_bank_options(parser):
     parser.add_argument("--out", required=True, help="folder to write into (created if missing)")
-    parser.add_argument("--gamma", type=_positive_float, action="append", help="operator gamma (repeatable)")
-    parser.add_argument("--density", type=_positive_float, action="append", help="grain density (repeatable)")
+    parser.add_argument("--gamma", type=_float, action="append", help="operator gamma (repeatable)")
+    parser.add_argument("--density", type=_float, action="append", help="grain density (repeatable)")
     parser.add_argument("--size", type=int, default=512, help="texture width and height in texels (32-4096)")
     parser.add_argument("--seed", type=int, default=0, help="random seed (same seed, same bytes)")
 
 
 def add_render_options(parser) -> None:
-    from ..node_groups.settings import GRAIN_SPACES, LIGHTS, OPERATORS, STAGES, PRESETS
-
     parser.add_argument("mesh", nargs="?", help="OBJ, PLY, STL, glTF or GLB file (default: the built-in scene)")
     parser.add_argument("-o", "--output", default="charcoal.png", help="PNG to write")
     parser.add_argument("--preset", choices=sorted(PRESETS), help="start from a built-in style")
-    parser.add_argument("--operator", choices=OPERATORS, help="contrast enhancement operator of the model")
-    parser.add_argument("--gamma", type=_positive_float, help="operator exponent (> 0; > 1 enhances contrast)")
-    parser.add_argument("--levels", type=int, help="step operator: number of steps")
-    parser.add_argument("--density", type=_positive_float, help="CET grain density (grains per texel)")
-    parser.add_argument("--smudge", type=_positive_float, help="0 grainy strokes .. 1 smudged")
-    parser.add_argument("--light", choices=LIGHTS, help="light at infinity for N.L")
-    parser.add_argument("--grain-space", choices=GRAIN_SPACES, help="where the grain is anchored")
-    parser.add_argument("--grain-scale", type=_positive_float, help="pixels per CET texel")
-    parser.add_argument("--stroke-angle", type=_positive_float, help="stroke direction, degrees")
-    parser.add_argument("--stage", choices=STAGES, help="output stage (paper's Figure 2)")
+    add_setting_options(parser)
     parser.add_argument("--resolution", help="WIDTHxHEIGHT in pixels (default 640x480; a .blend keeps its own)")
     parser.add_argument("--frames", help="render frames FIRST-LAST (or one frame) to out_####.png")
     parser.add_argument("--turntable", type=int, metavar="N", help="turn the model once over N frames")
@@ -189,8 +181,7 @@ def add_render_options(parser) -> None:
     parser.add_argument("--ortho", action="store_true", help="orthographic camera")
     parser.add_argument("--paper", action=argparse.BooleanOptionalAction, default=True,
                         help="emboss the paper on the frame (compositor); --no-paper for none")
-    parser.add_argument("--paper-strength", type=_positive_float, help="0 .. 1 (default 1)")
-    parser.add_argument("--paper-coarseness", type=_positive_float, help="paper tooth size in pixels (default 1.5)")
+    add_paper_options(parser)
     parser.add_argument("--no-weld", dest="weld", action="store_false",
                         help="keep split vertices of imported meshes (welding smooths normals across seams)")
 

@@ -61,12 +61,11 @@ def drive_frame_size(mapping_node, scene) -> None:
         ])
 
 
-def drive_from_properties(material, driven) -> None:
-    """Group sockets := the material's "charcoal_<setting>" custom properties: plain ID
-    properties, so keys and drivers still play in a file opened without the add-on."""
+def drive_from_properties(material, rows) -> None:
+    """Group sockets := the material's "charcoal_<setting>" custom properties (the settings
+    table's animatable rows: node, socket, expression): plain ID properties, so keys and
+    drivers still play in a file opened without the add-on."""
     nodes = material.node_tree.nodes
-    for prop, node, socket, expression in driven:
-        _drive(nodes[node].inputs[socket], -1, expression,
-               [("v", "MATERIAL", material, f'["charcoal_{prop}"]')])
-
-
+    for row in rows:
+        _drive(nodes[row.node].inputs[row.socket], -1, row.expression,
+               [("v", "MATERIAL", material, f'["{row.key}"]')])

@@ -5,28 +5,23 @@ from __future__ import annotations
 import bpy
 
 from ..node_groups.charcoal_material import IMAGE_NODE
+from . import images, material as charcoal_material
 
 
 @bpy.app.handlers.persistent
 def repair_images(*_):
     """After a file loads: give every charcoal material whose CET image is missing (not packed
-    and its file gone) a regenerated one, and show every material's and scene's settings in the
-    panels (a file made by a script or the command line has them only as data)."""
-    from . import images, material as charcoal_material, paper, properties
-
+    and its file gone) a regenerated one."""
     for mat in bpy.data.materials:
         if mat.library is not None or not charcoal_material.is_charcoal(mat) or mat.node_tree is None:
             continue
         settings = charcoal_material.settings_of(mat)
-        properties.write_settings(mat, settings)
         node = mat.node_tree.nodes.get(IMAGE_NODE)
         if node is None:
             continue
         image = node.image
-        if image is None or not (image.packed_file or image.has_data or images._file_ok(image)):
+        if image is None or not (image.packed_file or image.has_data or images.file_ok(image)):
             node.image = images.load_texture(settings.texture_spec())
-    for scene in bpy.data.scenes:
-        properties.write_paper(scene, paper.settings_of(scene))
 
 
 def register():

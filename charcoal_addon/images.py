@@ -17,7 +17,7 @@ from . import texture_cache
 def load_texture(spec):
     """The bpy image of a texture spec (CETSpec or PaperSpec), loading or generating it."""
     image = bpy.data.images.get(spec.name)
-    if image is not None and image.library is None and (image.packed_file or image.has_data or _file_ok(image)):
+    if image is not None and image.library is None and (image.packed_file or image.has_data or file_ok(image)):
         return image
     bank = texture_cache.ensure_bank()
     path = bank.path(spec.name) if spec.name in bank.entries else ensure_texture(bank.folder, spec)
@@ -33,7 +33,7 @@ def load_texture(spec):
     return image
 
 
-def _file_ok(image) -> bool:
+def file_ok(image) -> bool:
     try:
         return bool(image.filepath) and os.path.isfile(bpy.path.abspath(image.filepath))
     except (OSError, ValueError):

@@ -13,7 +13,8 @@ import bpy
 
 from ..node_groups import CharcoalSettings, enhance_spec, material_spec, smudge_spec
 from ..node_groups.charcoal_material import CURVE_NODE, IMAGE_NODE, MAPPING_NODE, SUN_NODE
-from . import compat, drivers, images, properties
+from ..node_groups.settings_table import MATERIAL, animated, row
+from . import compat, drivers, images
 from .messages import CharcoalError
 from .node_builder import ensure_group, ensure_tree
 
@@ -29,26 +30,40 @@ def is_charcoal(material) -> bool:
     return material is not None and SETTINGS_KEY in material.keys()
 
 
+def stored(material) -> dict:
+    """The material's stored record: every setting that does not animate (one home each)."""
+    return json.loads(material[SETTINGS_KEY])
+
+
+def _live(material, row, stored_values):
+    """An animatable setting from its home, the custom property (keys, drivers and the panel
+    change it there); a file of v0.1, whose record held every setting, falls back to that."""
+    if row.key in material.keys():
+        return material[row.key]
+    return stored_values.get(row.name, row.default)
+
+
 def settings_of(material) -> CharcoalSettings:
-    """The material's settings, with the animatable ones as they stand now (keys, drivers,
-    panel edits change the custom properties) and the curve as its node holds it."""
+    """The material's settings: the stored record, the animatable ones from their custom
+    properties as they stand now, and the curve as its node holds it (the curve widget edits
+    the node, so the node is the curve's home)."""
     if not is_charcoal(material):
         raise CharcoalError(f"material {material.name!r} is not a Charcoal material")
-    stored = json.loads(material[SETTINGS_KEY])
-    live = {**stored, **properties.driven_values(material)}
+    data = stored(material)
+    values = {row.name: _live(material, row, data) for row in animated(MATERIAL)}
     curve = material.node_tree.nodes.get(CURVE_NODE) if material.node_tree else None
     if curve is not None:
-        live["curve"] = [tuple(round(c, 6) for c in p.location) for p in curve.mapping.curves[0].points]
-    # Take each live value that is valid on its own (a curve dragged out of order, say, keeps
-    # the stored curve but not the stored gamma).
-    settings = CharcoalSettings.from_dict(stored)
-    for name, value in live.items():
-        if value != stored.get(name):
-            try:
-                settings = settings.updated(**CharcoalSettings.from_dict({**stored, name: value}).to_dict())
-            except ValueError:
-                print(f"charcoal: {material.name}: ignoring an invalid {name} ({value!r})")
-    return settings
+        values["curve"] = [tuple(round(c, 6) for c in p.location) for p in curve.mapping.curves[0].points]
+    # Each live value that is invalid on its own (a curve dragged out of order, a keyed value
+    # beyond its range) is reported and replaced by the record's (or the default).
+    for name, value in values.items():
+        row_ = row(MATERIAL, name)
+        try:
+            data[name] = row_.check(value)
+        except ValueError:
+            print(f"charcoal: {material.name}: ignoring an invalid {name} ({value!r})")
+            data.setdefault(name, row_.default)
+    return CharcoalSettings.from_dict(data)
 
 
 def _sun_object(settings: CharcoalSettings):
@@ -107,6 +122,9 @@ def configure(material, settings: CharcoalSettings, scene) -> bool:
     tree = material.node_tree
     rebuilt = ensure_tree(tree, spec)
     nodes = tree.nodes
+    # Every socket once. An animatable setting's socket gets the value its driver computes
+    # from the custom property (the same expression), so it is right before the depsgraph
+    # next evaluates the driver, which then keeps it in step with keys.
     for (node_name, socket_name), value in settings.socket_values().items():
         _set_value(nodes[node_name].inputs[socket_name], value)
     set_curve(nodes[CURVE_NODE], settings.curve)
@@ -119,7 +137,22 @@ def configure(material, settings: CharcoalSettings, scene) -> bool:
         drivers.drive_sun_direction(nodes[SUN_NODE], sun)
     if settings.grain_space == "screen":
         drivers.drive_frame_size(nodes[MAPPING_NODE], scene)
-    material[SETTINGS_KEY] = json.dumps(settings.to_dict(), sort_keys=True)
-    properties.write_settings(material, settings)  # custom properties + drivers: always
-    drivers.drive_from_properties(material, properties.DRIVEN)
+    _store(material, settings)
+    drivers.drive_from_properties(material, animated(MATERIAL))
     return rebuilt
+
+
+def _store(material, settings: CharcoalSettings) -> None:
+    """Each setting into its one home: animatable ones into the custom properties (ranges from
+    the table), the curve into its node (done above), the rest into the stored record."""
+    data = settings.to_dict()
+    for row_ in animated(MATERIAL):
+        value = data.pop(row_.name)
+        if material.get(row_.key) != value:
+            material[row_.key] = value
+            low, high = row_.hard
+            soft_low, soft_high = row_.slider
+            material.id_properties_ui(row_.key).update(min=low, max=high, soft_min=soft_low, soft_max=soft_high,
+                                                        description=f"Charcoal: {row_.help}")
+    data.pop("curve")
+    material[SETTINGS_KEY] = json.dumps(data, sort_keys=True)

@@ -5,17 +5,45 @@ from __future__ import annotations
 import bpy
 
 from ..node_groups.charcoal_material import CURVE_NODE
-from . import properties
+from ..node_groups.settings_table import MATERIAL
+from . import api
 from .operators import active_charcoal_material
+from .properties import PAPER_FIELDS
 
 
-def _driven(layout, material, name, **options) -> None:
-    """An animatable setting: the material's custom property (its decorator keys it)."""
-    layout.prop(material, f'["{properties.key(name)}"]', text=name.replace("_", " ").title(), **options)
+# A setting shown only where it matters: operator parameters for their operator, the UV map
+# for UV grain.
+_SHOWN_WHEN = {"gamma": ("operator", "gamma"), "levels": ("operator", "step"), "curve": ("operator", "curve"),
+               "uv_map": ("grain_space", "uv")}
+
+
+def _draw_row(layout, context, material, settings, row) -> None:
+    when = _SHOWN_WHEN.get(row.name)
+    if when and getattr(settings, when[0]) != when[1]:
+        return
+    if row.animates:  # the material's custom property itself: its decorator keys it
+        layout.prop(material, f'["{row.key}"]', text=row.label, slider=row.hard == (0.0, 1.0))
+    elif row.kind == "curve":
+        layout.template_curve_mapping(material.node_tree.nodes[CURVE_NODE], "mapping")
+    elif row.name == "uv_map":
+        layout.prop_search(material.charcoal, "uv_map", context.active_object.data, "uv_layers")
+    elif row.name == "sun":  # always: picking the Sun first makes the switch to it work
+        layout.prop_search(material.charcoal, "sun", context.scene, "objects")
+    else:
+        layout.prop(material.charcoal, row.name)
+
+
+def _sections(table) -> dict:
+    sections = {}
+    for row in table:
+        if row.section:
+            sections.setdefault(row.section, []).append(row)
+    return sections
 
 
 def draw_settings(layout, context) -> None:
-    """One draw function for both panels (they show the same settings)."""
+    """One draw function for both panels (they show the same settings), laid out by the
+    settings table's sections."""
     layout.use_property_split = True
     layout.use_property_decorate = True  # the keyframe dots: these settings animate
     row = layout.row(align=True)
@@ -25,43 +53,22 @@ def draw_settings(layout, context) -> None:
     if material is None:
         layout.label(text="Select meshes and apply Charcoal", icon="INFO")
         return
-    props = material.charcoal
+    settings = api.settings_of(material)
     row = layout.row(align=True)
     row.menu("CHARCOAL_MT_styles", text="Style", icon="PRESET")
     row.operator("charcoal.style_save", text="", icon="ADD")
-
-    box = layout.box()
-    box.label(text="Contrast Enhancement")
-    box.prop(props, "operator")
-    if props.operator == "gamma":
-        _driven(box, material, "gamma")
-    elif props.operator == "step":
-        _driven(box, material, "levels")
-    else:
-        box.template_curve_mapping(material.node_tree.nodes[CURVE_NODE], "mapping")
-
-    box = layout.box()
-    box.label(text="Grain")
-    for name in ("density", "grain_size", "blur", "grain_space"):
-        box.prop(props, name)
-    if props.grain_space == "uv":
-        box.prop_search(props, "uv_map", context.active_object.data, "uv_layers")
-    for name in ("grain_scale", "stroke_angle", "stroke_length", "grain_jitter"):
-        _driven(box, material, name)
-
-    box = layout.box()
-    box.label(text="Smudge and Light")
-    _driven(box, material, "smudge", slider=True)
-    box.prop(props, "light")
-    box.prop(props, "sun")  # always: picking the Sun first makes the switch to it work
-    box.prop(props, "stage")
+    for section, rows in _sections(MATERIAL).items():
+        box = layout.box()
+        box.label(text=section)
+        for setting in rows:
+            _draw_row(box, context, material, settings, setting)
 
     box = layout.box()
     paper = context.scene.charcoal_paper
     box.prop(paper, "enabled", text="Paper on the Frame")
     if paper.enabled:
-        for name in ("strength", "coarseness", "depth"):
-            box.prop(paper, name)
+        for setting in PAPER_FIELDS:
+            box.prop(paper, setting.name)
     row = layout.row(align=True)
     row.operator("charcoal.preview", icon="RENDER_STILL")
     row.operator("charcoal.playblast", icon="RENDER_ANIMATION")

@@ -1,168 +1,113 @@
-"""Per-material settings as Blender properties, for the panels and for keyframes.
+"""The panels' view of the settings: Blender properties that read and write each setting's one
+home, never a copy of it.
 
-Two kinds, by what a render farm worker without the add-on must still see:
-- values an animator keys (gamma, smudge, grain scale, stroke angle ...) are plain custom
-  properties of the material (`material["charcoal_gamma"]`) that drive the group sockets.
-  Keyframes, drivers and values live in the .blend and need no add-on code to play back.
-- the rest (density, grain space, light, ...) swap the image or rebuild the tree: they are
-  a PropertyGroup (Material.charcoal) whose update callbacks reconfigure the material.
+- Animatable settings (gamma, smudge, grain scale, stroke angle ...) are the material's custom
+  properties (`material["charcoal_gamma"]`) that drive the group sockets: the panel shows those
+  properties themselves (keyframe dots and all), and a render farm worker without the add-on
+  plays them back. They are not here.
+- The rest (density, grain space, light, ...) live in the material's stored record. The
+  PropertyGroup `Material.charcoal` has a field per such row of the settings table whose get
+  reads the record and whose set reconfigures the material through the API. No mirror, so
+  nothing to keep in sync. Likewise `Scene.charcoal_paper` for the scene's paper.
 """
 
 from __future__ import annotations
 
 import bpy
 
-from ..node_groups.settings import GRAIN_SPACES, LIGHTS, OPERATORS, STAGES, CharcoalSettings
+from ..node_groups.settings_table import MATERIAL, PAPER
+from . import api
 from .messages import CharcoalError
 
-# Settings a keyframe may animate: (setting, group node, socket, expression), stored as the
-# custom property "charcoal_<setting>".
-DRIVEN = (
-    ("gamma", "Charcoal Enhance", "Gamma", "v"),
-    ("levels", "Charcoal Enhance", "Levels", "v"),
-    ("grain_scale", "Charcoal Enhance", "Grain Scale", "v"),
-    ("stroke_angle", "Charcoal Enhance", "Stroke Angle", "v * 0.017453292519943295"),  # degrees
-    ("stroke_length", "Charcoal Enhance", "Stroke Length", "v"),
-    ("grain_jitter", "Charcoal Enhance", "Grain Jitter", "v"),
-    ("smudge", "Charcoal Smudge", "Smudge", "v"),
-)
-# The rest change the image or the tree: they apply through update callbacks.
-PLAIN = ("operator", "density", "grain_size", "blur", "grain_space", "uv_map", "light", "stage")
-LIMITS = {"gamma": (0.01, 20.0), "levels": (1, 255), "grain_scale": (0.05, 64.0), "stroke_angle": (-360.0, 360.0),
-          "stroke_length": (0.1, 1024.0), "grain_jitter": (0.0, 128.0), "smudge": (0.0, 1.0)}
+# The material rows with a panel field here: shown, not animated, a plain value (the curve has
+# its own widget).
+PANEL_KINDS = ("choice", "float", "name")
+MATERIAL_FIELDS = tuple(r for r in MATERIAL if r.section and not r.animates and r.kind in PANEL_KINDS)
+PAPER_FIELDS = tuple(r for r in PAPER if r.section)
 
 
-def key(setting: str) -> str:
-    return f"charcoal_{setting}"
+def _first_sun(scene) -> str:
+    return next((o.name for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN"), "")
 
 
-def driven_values(material) -> dict:
-    """The animatable settings as the material's custom properties hold them now."""
-    return {name: material[key(name)] for name, *_ in DRIVEN if key(name) in material.keys()}
-
-
-_syncing = False  # set while settings are written into the properties (no update loops)
-
-
-def _items(names, descriptions=None):
-    return [(n, n.replace("_", " ").title(), (descriptions or {}).get(n, "")) for n in names]
-
-
-def _on_change(self, context):
-    global _syncing
-    if _syncing:
-        return
-    from . import api
-
-    material = self.id_data
-    if self.light == "sun" and self.sun is None:  # the first Sun of the scene, so the switch works
-        sun = next((o for o in context.scene.objects if _sun_poll(None, o)), None)
-        if sun is not None:
-            _syncing = True
-            try:
-                self.sun = sun
-            finally:
-                _syncing = False
+def _configure(material, changes: dict) -> None:
+    if changes.get("light") == "sun" and not api.settings_of(material).sun:
+        # The first Sun of the scene, so the switch to a sun works from the panel.
+        changes["sun"] = _first_sun(bpy.context.scene)
     try:
-        api.configure(material, **settings_changes(self, api.settings_of(material)))
-    except CharcoalError as error:
+        api.configure(material, **changes)
+    except CharcoalError as error:  # a set function cannot report: the material stays as it was
         print(f"charcoal: {error}")
-        write_settings(material, api.settings_of(material))  # show what the material still is
 
 
-def settings_changes(props, settings: CharcoalSettings) -> dict:
-    """The settings that differ between the properties and `settings`."""
-    changes = {}
-    for name in PLAIN:
-        value = getattr(props, name)
-        if getattr(settings, name) != value:
-            changes[name] = value
-    sun = props.sun.name if props.sun else ""
-    if sun != settings.sun:
-        changes["sun"] = sun
-    return changes
+def _material_accessors(row):
+    def get(self):
+        material = self.id_data
+        value = getattr(api.settings_of(material), row.name) if api.is_charcoal(material) else row.default
+        return row.choices.index(value) if row.kind == "choice" else value
+
+    def set(self, value):
+        _configure(self.id_data, {row.name: row.choices[value] if row.kind == "choice" else value})
+
+    return get, set
 
 
-def write_settings(material, settings: CharcoalSettings) -> None:
-    """Mirror `settings` into material.charcoal, every value written (drivers read them)."""
-    global _syncing
-    for name, *_ in DRIVEN:
-        value = getattr(settings, name)
-        if material.get(key(name)) != value:
-            material[key(name)] = value
-            low, high = LIMITS[name]
-            material.id_properties_ui(key(name)).update(min=low, max=high, description=f"Charcoal {name}")
-    if not is_registered():  # scripts without the add-on: custom properties only
-        return
-    props = material.charcoal
-    _syncing = True
-    try:
-        for name in PLAIN:
-            setattr(props, name, getattr(settings, name))
-        props.sun = bpy.data.objects.get(settings.sun) if settings.sun else None
-        props.is_charcoal = True
-    finally:
-        _syncing = False
+def _paper_accessors(row):
+    def get(self):
+        settings = api.paper_settings(self.id_data)
+        return getattr(settings, row.name) if settings is not None else row.default
+
+    def set(self, value):
+        scene = self.id_data
+        if api.paper_settings(scene) is None:
+            print("charcoal: this scene has no paper: turn it on first")
+            return
+        try:
+            api.add_paper(scene, **{row.name: value})
+        except CharcoalError as error:
+            print(f"charcoal: {error}")
+
+    return get, set
 
 
-def _sun_poll(self, obj):
-    return obj.type == "LIGHT" and obj.data.type == "SUN"
+def _items(row):
+    return [(n, n.replace("_", " ").title(), "") for n in row.choices]
 
 
-class CHARCOAL_PG_material(bpy.types.PropertyGroup):
-    is_charcoal: bpy.props.BoolProperty(default=False, options={"HIDDEN"})
-    operator: bpy.props.EnumProperty(name="Operator", items=_items(OPERATORS, {
-        "gamma": "y = x^gamma", "curve": "Piecewise-linear curve", "step": "Toon steps"}), update=_on_change)
-    density: bpy.props.FloatProperty(name="Density", default=1.0, min=0.0, max=16.0, soft_max=4.0, update=_on_change,
-                                     description="Grains per texel: softer charcoal is denser")
-    grain_size: bpy.props.FloatProperty(name="Grain Size", default=1.0, min=1.0, max=16.0, update=_on_change)
-    blur: bpy.props.FloatProperty(name="Blur", default=0.8, min=0.0, max=8.0, update=_on_change)
-    grain_space: bpy.props.EnumProperty(name="Grain Space", items=_items(GRAIN_SPACES), update=_on_change)
-    uv_map: bpy.props.StringProperty(name="UV Map", update=_on_change)
-    light: bpy.props.EnumProperty(name="Light", items=_items(LIGHTS), update=_on_change)
-    sun: bpy.props.PointerProperty(name="Sun", type=bpy.types.Object, poll=_sun_poll, update=_on_change)
-    stage: bpy.props.EnumProperty(name="Stage", items=_items(STAGES), update=_on_change)
+def _property(row, accessors):
+    """The bpy property of a row: its label, help, range and kind from the table."""
+    get, set = accessors(row)
+    common = {"name": row.label, "description": row.help[:1].upper() + row.help[1:], "get": get, "set": set}
+    if row.kind == "choice":
+        return bpy.props.EnumProperty(items=_items(row), **common)
+    if row.kind == "name":
+        return bpy.props.StringProperty(**common)
+    (low, high), (soft_low, soft_high) = row.hard, row.slider
+    return bpy.props.FloatProperty(min=low, max=high, soft_min=soft_low, soft_max=soft_high, **common)
 
 
-def _on_paper_change(self, context):
-    if _syncing:
-        return
-    from . import api
+def _paper_enabled_get(self):
+    return api.paper_settings(self.id_data) is not None
 
+
+def _paper_enabled_set(self, value):
     scene = self.id_data
     try:
-        if self.enabled:
-            api.add_paper(scene, strength=self.strength, coarseness=self.coarseness, depth=self.depth)
-        else:
-            api.remove_paper(scene)
+        api.add_paper(scene) if value else api.remove_paper(scene)
     except CharcoalError as error:
         print(f"charcoal: {error}")
 
 
-def write_paper(scene, settings) -> None:
-    """Mirror a scene's PaperSettings (or None: no paper) into scene.charcoal_paper."""
-    global _syncing
-    if not hasattr(bpy.types.Scene, "charcoal_paper"):
-        return
-    props = scene.charcoal_paper
-    _syncing = True
-    try:
-        props.enabled = settings is not None
-        if settings is not None:
-            props.strength, props.coarseness, props.depth = settings.strength, settings.coarseness, settings.depth
-    finally:
-        _syncing = False
+def _group(name, rows, accessors, **extra):
+    annotations = {row.name: _property(row, accessors) for row in rows}
+    annotations.update(extra)
+    return type(name, (bpy.types.PropertyGroup,), {"__annotations__": annotations})
 
 
-class CHARCOAL_PG_paper(bpy.types.PropertyGroup):
-    enabled: bpy.props.BoolProperty(name="Paper", default=False, update=_on_paper_change,
-                                    description="Emboss the paper on the whole frame (compositor)")
-    strength: bpy.props.FloatProperty(name="Strength", default=1.0, min=0.0, max=1.0, subtype="FACTOR",
-                                      update=_on_paper_change)
-    coarseness: bpy.props.FloatProperty(name="Coarseness", default=1.5, min=0.5, max=16.0, update=_on_paper_change,
-                                        description="Size of the paper's tooth in pixels")
-    depth: bpy.props.FloatProperty(name="Depth", default=0.2, min=0.0, max=1.0, update=_on_paper_change)
-
+CHARCOAL_PG_material = _group("CHARCOAL_PG_material", MATERIAL_FIELDS, _material_accessors)
+CHARCOAL_PG_paper = _group("CHARCOAL_PG_paper", PAPER_FIELDS, _paper_accessors, enabled=bpy.props.BoolProperty(
+    name="Paper", description="Emboss the paper on the whole frame (compositor)", get=_paper_enabled_get,
+    set=_paper_enabled_set))
 
 classes = (CHARCOAL_PG_material, CHARCOAL_PG_paper)
 
@@ -182,7 +127,3 @@ def unregister():
     for cls in reversed(classes):
         if cls.is_registered:
             bpy.utils.unregister_class(cls)
-
-
-def is_registered() -> bool:
-    return hasattr(bpy.types.Material, "charcoal")

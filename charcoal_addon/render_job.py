@@ -16,9 +16,8 @@ from pathlib import Path
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
 from .messages import CharcoalError
+from .options import paper_changes, setting_changes
 
-SETTING_OPTIONS = ("operator", "gamma", "levels", "density", "smudge", "light", "grain_space", "grain_scale",
-                   "stroke_angle", "stage")
 TURNTABLE = "Charcoal Turntable"
 
 
@@ -114,11 +113,8 @@ class RenderJob:
 
     @classmethod
     def from_args(cls, args) -> "RenderJob":
-        changes = {k: getattr(args, k) for k in SETTING_OPTIONS if getattr(args, k, None) is not None}
-        paper = None
-        if args.paper:
-            paper = {k: v for k, v in (("strength", args.paper_strength), ("coarseness", args.paper_coarseness))
-                     if v is not None}
+        changes = setting_changes(args)
+        paper = paper_changes(args) if args.paper else None
         keep_resolution = (args.blend or args.current_file) and args.resolution is None
         return cls(mesh=args.mesh, output=Path(args.output), preset=args.preset, changes=changes,
                    resolution=None if keep_resolution else parse_resolution(args.resolution or "640x480"),

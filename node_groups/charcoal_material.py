@@ -17,6 +17,7 @@ from __future__ import annotations
 from .charcoal_shader import ENHANCE, SMUDGE
 from .graph import Graph
 from .settings import CharcoalSettings
+from .settings_table import ENHANCE_NODE, SMUDGE_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -24,8 +25,6 @@ CURVE_NODE = "Operator Curve"
 IMAGE_NODE = "Grain Texture"
 MAPPING_NODE = "Grain Mapping"
 SUN_NODE = "Sun Direction"
-ENHANCE_NODE = "Charcoal Enhance"
-SMUDGE_NODE = "Charcoal Smudge"
 OUTPUT_NODE = "Material Output"
 
 

@@ -15,12 +15,20 @@ cannot hold a different image or curve for each material.
 from __future__ import annotations
 
 from .graph import Graph
+from .settings_table import MATERIAL, socket_options
 
-ENHANCE = "Charcoal Enhance"
+ENHANCE = "Charcoal Enhance"  # the groups' names (each material's group nodes are named alike)
 SMUDGE = "Charcoal Smudge"
-# Bump when a group's nodes or links change: saved files with an older group get it rebuilt.
-ENHANCE_VERSION = 1
-SMUDGE_VERSION = 1
+
+# Bump when a group's nodes, links or interface change: saved files with an older group get it
+# rebuilt. 2: the inputs' ranges come from the settings table (Stroke Angle got its range).
+ENHANCE_VERSION = 2
+SMUDGE_VERSION = 2
+
+
+def _socket(name: str) -> dict:
+    """default/min/max of a group input that a setting drives (from its row)."""
+    return socket_options(MATERIAL, name)
 
 
 def enhance_spec():
@@ -29,9 +37,9 @@ def enhance_spec():
                     name="Clamp Shade", label="Shade N.L")
     curve_shade = g.clamp(g.input("Curve Shade", default=0.5, description="The material's operator curve of the shade"),
                           name="Clamp Curve", label="Curve C(N.L)")
-    operator = g.input("Operator", default=0.0, min=0.0, max=2.0, description="0 gamma, 1 curve, 2 step")
-    gamma = g.input("Gamma", default=2.5, min=0.01, max=20.0)
-    levels = g.input("Levels", default=3.0, min=1.0, max=255.0)
+    operator = g.input("Operator", description="0 gamma, 1 curve, 2 step", **_socket("Operator"))
+    gamma = g.input("Gamma", **_socket("Gamma"))
+    levels = g.input("Levels", **_socket("Levels"))
 
     # The three operators; all are cheap, so choosing one is a socket value, not a relink.
     powered = g.math("POWER", shade, gamma, name="Gamma Operator", label="x^gamma")
@@ -44,13 +52,13 @@ def enhance_spec():
     # Grain coordinates: rotate the grain position by the stroke angle; u runs along it.
     position = g.add("ShaderNodeSeparateXYZ", "Grain Position", Vector=g.input(
         "Grain Position", "VECTOR", default=(0.0, 0.0, 0.0), description="Grain-space position in pixels"))
-    angle = g.input("Stroke Angle", default=0.785398, description="Direction of u, radians")
+    angle = g.input("Stroke Angle", description="Direction of u, radians", **_socket("Stroke Angle"))
     cos_a, sin_a = g.math("COSINE", angle, name="Cos Angle"), g.math("SINE", angle, name="Sin Angle")
     x, y = position["X"], position["Y"]
     along = g.math("MULTIPLY_ADD", y, sin_a, g.math("MULTIPLY", x, cos_a, name="X Cos"), name="Along Stroke")
     across = g.math("SUBTRACT", g.math("MULTIPLY", y, cos_a, name="Y Cos"),
                     g.math("MULTIPLY", x, sin_a, name="X Sin"), name="Across Stroke")
-    scale = g.input("Grain Scale", default=2.0, min=0.05, max=64.0, description="Pixels per CET texel")
+    scale = g.input("Grain Scale", description="Pixels per CET texel", **_socket("Grain Scale"))
     along_texels = g.math("DIVIDE", along, scale, name="Along Texels")
     across_texels = g.math("DIVIDE", across, scale, name="Across Texels")
     width = g.input("Texture Width", default=512.0, min=2.0)
@@ -58,13 +66,13 @@ def enhance_spec():
     u = g.math("DIVIDE", along_texels, width, name="U")
 
     # Stroke length: at a fixed tone the CET varies along u only, so the paper's pure lookup
-    # draws endless streaks wherever the shade is flat (LOOK.md, note 2). Across the strokes,
+    # draws endless streaks wherever the shade is flat. Across the strokes,
     # step to the next CET row every `length` texels, cycling through `jitter` rows: strokes
     # then end after about `length` texels and neighbours draw other grains, while the tone
     # moves by at most jitter/2 rows. Math DIVIDE gives 0 for x/0, so jitter 0 is exactly the
     # paper's lookup.
-    jitter = g.input("Grain Jitter", default=16.0, min=0.0, max=128.0, description="CET rows cycled across strokes")
-    length = g.input("Stroke Length", default=12.0, min=0.1, max=1024.0, description="Texels before a stroke ends")
+    jitter = g.input("Grain Jitter", description="CET rows cycled across strokes", **_socket("Grain Jitter"))
+    length = g.input("Stroke Length", description="Texels before a stroke ends", **_socket("Stroke Length"))
     period = g.math("MULTIPLY", length, jitter, name="Jitter Period")
     phase = g.math("FRACT", g.math("DIVIDE", across_texels, period, name="Jitter Cycles"), name="Jitter Phase")
     offset_rows = g.math("MULTIPLY", g.math("SUBTRACT", phase, 0.5, name="Centre Phase"), jitter, name="Jitter Rows")
@@ -85,8 +93,8 @@ def smudge_spec():
     grain = g.input("Grain", default=1.0, min=0.0, max=1.0, description="The CET sample")
     enhanced = g.input("Enhanced Shade", default=0.5, min=0.0, max=1.0)
     shade = g.input("Shade", default=0.5, min=0.0, max=1.0)
-    smudge = g.input("Smudge", default=0.0, min=0.0, max=1.0, description="0 grainy strokes, 1 smudged")
-    stage = g.input("Stage", default=0.0, min=0.0, max=3.0, description="0 final, 1 shade, 2 enhanced, 3 grain")
+    smudge = g.input("Smudge", description="0 grainy strokes, 1 smudged", **_socket("Smudge"))
+    stage = g.input("Stage", description="0 final, 1 shade, 2 enhanced, 3 grain", **_socket("Stage"))
 
     # Smudging: the textured model modulated by the enhanced model, by `smudge`.
     modulation = g.mix(smudge, 1.0, enhanced, name="Smudge Amount")

@@ -69,9 +69,6 @@ class Graph:
         self._nodes.append(Node(name, type, dict(props or {}), values, label))
         return Handle(name)
 
-    def link(self, source: Out, node: str, socket: str) -> None:
-        self._links.append(Link(source.node, source.socket, node, socket))
-
     def math(self, operation: str, a, b=None, c=None, name: str | None = None, label: str = "") -> Out:
         """A Math node; returns its Value output."""
         inputs = {"Value": a}

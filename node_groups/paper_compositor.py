@@ -14,22 +14,22 @@ first (the 'Standard' view transform applies the curve again).
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict
 
-from ..textures import PaperSpec, validate
+from ..textures import PaperSpec
 from .graph import Graph
+from .settings_table import PAPER, PAPER_NODE, socket_options, table_fields
 
 PAPER_GROUP = "Charcoal Paper"
-PAPER_VERSION = 1
+PAPER_VERSION = 2  # 2: Depth's default from the settings table (0.2)
 PAPER_IMAGE_NODE = "Paper"
-PAPER_NODE = "Charcoal Paper"  # the group node in the scene's compositor
 
 
 def paper_spec():
     g = Graph(PAPER_GROUP, "CompositorNodeTree", PAPER_VERSION, "Paper bump map on the frame")
     image = g.input("Image", "COLOR", default=(1.0, 1.0, 1.0, 1.0), description="The rendered frame")
-    strength = g.input("Strength", default=1.0, min=0.0, max=1.0, description="0 leaves the frame unchanged")
-    depth = g.input("Depth", default=0.25, min=0.0, max=1.0, description="How far the relief darkens white")
+    strength = g.input("Strength", description="0 leaves the frame unchanged", **socket_options(PAPER, "Strength"))
+    depth = g.input("Depth", description="How far the relief darkens white", **socket_options(PAPER, "Depth"))
     paper = g.add("CompositorNodeImage", PAPER_IMAGE_NODE, label="Paper relief (tile)")
     # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
     tiled = g.add("CompositorNodeTranslate", "Tile Paper", {"charcoal_wrap": True, "charcoal_nearest": True},
@@ -46,24 +46,12 @@ def paper_spec():
     return g.spec()
 
 
-@dataclass(frozen=True)
+@table_fields(PAPER)
 class PaperSettings:
-    """The paper of one scene."""
-
-    strength: float = 1.0  # 0 .. 1
-    coarseness: float = 1.5  # feature size of the paper's tooth, in pixels
-    light_angle: float = 135.0  # degrees: where the relief is lit from
-    depth: float = 0.2  # how far below white the relief reaches
-    tile: int = 512  # texels of the repeating tile (pixels on the frame)
-    seed: int = 0
+    """The paper of one scene: one field per row of `settings_table.PAPER`."""
 
     def __post_init__(self):
-        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
-        set_("strength", validate.number("strength", self.strength, 0.0, 1.0))
-        set_("depth", validate.number("depth", self.depth, 0.0, 1.0))
-        set_("tile", validate.size("tile", self.tile))
-        set_("seed", validate.seed(self.seed))
-        self.texture_spec()  # validates coarseness and light angle against the tile
+        self.texture_spec()  # checks coarseness against the tile (at most tile / 8)
 
     def texture_spec(self) -> PaperSpec:
         """The relief tile at full range (depth 1): the group scales it by `depth`."""
@@ -71,7 +59,8 @@ class PaperSettings:
                          height=self.tile, seed=self.seed)
 
     def socket_values(self) -> dict:
-        return {"Strength": self.strength, "Depth": self.depth}
+        """{input socket of the Charcoal Paper group node: value}."""
+        return {row.socket: row.socket_value(getattr(self, row.name)) for row in PAPER if row.socket}
 
     def to_dict(self) -> dict:
         return asdict(self)

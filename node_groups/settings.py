@@ -9,105 +9,29 @@ image (a new density or texture operator only swaps the image). Only `light` and
 
 from __future__ import annotations
 
-import math
-from dataclasses import asdict, dataclass, fields, replace
+from dataclasses import asdict, fields, replace
 
-from ..textures import validate
 from ..textures import CETSpec, Gamma, Operator, PiecewiseLinear, Step, operator_from_dict
-
-OPERATORS = ("gamma", "curve", "step")
-LIGHTS = ("headlight", "sun", "scene")
-GRAIN_SPACES = ("object", "uv", "screen")
-STAGES = ("final", "shade", "enhanced", "grain")
+from .settings_table import ENHANCE_NODE, MATERIAL, table_fields
+from .settings_table import GRAIN_SPACES, LIGHTS, OPERATORS, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
 TEXTURE_SIZE = 512
 
 
-_number = validate.number
-
-
-def _vector3(name, value, low, high):
-    try:
-        items = tuple(value)
-    except TypeError:
-        raise ValueError(f"{name} must be 3 numbers, got {value!r}") from None
-    if len(items) != 3:
-        raise ValueError(f"{name} must be 3 numbers, got {value!r}")
-    return tuple(_number(f"{name}[{i}]", v, low, high) for i, v in enumerate(items))
-
-
-def _choice(name, value, allowed):
-    if value not in allowed:
-        raise ValueError(f"{name} must be one of {', '.join(allowed)}; got {value!r}")
-    return value
-
-
-@dataclass(frozen=True)
+@table_fields(MATERIAL)
 class CharcoalSettings:
-    """Everything that shapes one charcoal material (units in the comments)."""
+    """Everything that shapes one charcoal material: one field per row of
+    `settings_table.MATERIAL` (range, unit, meaning there), each checked through its row.
 
-    # The contrast enhanced model: which operator C is applied to the shade N.L.
-    operator: str = "gamma"  # gamma | curve | step
-    gamma: float = 2.5  # y = x^gamma
-    curve: tuple = ((0.0, 0.0), (0.35, 0.08), (0.75, 0.55), (1.0, 1.0))  # piecewise-linear points
-    levels: int = 3  # step: levels + 1 flat tones
-    # The contrast enhanced texture. Its operator defaults to the model's (a gamma for a step
-    # model, whose own CET would be a few lines); section 5 of the paper mixes the two.
-    texture_operator: dict | None = None
-    density: float = 1.0  # grains per texel
-    grain_size: float = 1.0  # texels
-    blur: float = 0.8  # texels
-    seed: int = 0
-    # How the CET is laid on the surface.
-    grain_space: str = "object"  # object | uv | screen
-    uv_map: str = ""  # "" = the active UV map
-    grain_scale: float = 2.0  # pixels per texel (object space: at the framing when applied)
-    stroke_angle: float = 45.0  # degrees: direction of u, so of the strokes
-    stroke_length: float = 12.0  # texels a stroke runs before the next one draws other grains
-    grain_jitter: float = 16.0  # CET rows cycled across strokes (0 = the paper's pure lookup)
-    # Object space: the grain plane is the camera's view plane when the material was applied,
-    # carried into object space (Euler XYZ radians), at the pixels per object unit of that
-    # framing (per axis, so object scale is undone). apply() fills both in from the camera.
-    object_plane: tuple = (-1.5707963, 0.0, 0.0)  # default: the front view (XZ plane)
-    object_scale: tuple = (100.0, 100.0, 100.0)
-    uv_scale: float = 1024.0  # UV space: pixels per UV unit
-    # Smudging: 0 grainy strokes only, 1 the paper's smudged look (texture x enhanced shade).
-    smudge: float = 0.0
-    # The light at infinity of N.L.
-    light: str = "headlight"  # headlight | sun | scene
-    sun: str = ""  # name of the Sun object for light = sun
-    # What the material shows (the paper's Figure 2 stages).
-    stage: str = "final"  # final | shade | enhanced | grain
+    Object space: the grain plane is the camera's view plane when the material was applied,
+    carried into object space, at the pixels per object unit of that framing (per axis, so
+    object scale is undone); apply() fills both in from the camera. The CET's operator
+    defaults to the model's (a gamma for a step model, whose own CET would be a few lines).
+    """
 
     def __post_init__(self):
-        set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
-        _choice("operator", self.operator, OPERATORS)
-        set_("gamma", Gamma(_number("gamma", self.gamma, 0.01, 20.0)).gamma)
-        set_("curve", PiecewiseLinear(self.curve).points)
-        set_("levels", Step(self.levels).levels)
-        if self.texture_operator is not None:
-            op = self.texture_operator
-            set_("texture_operator", (op if isinstance(op, Operator) else operator_from_dict(op)).to_dict())
-        set_("density", _number("density", self.density, 0.0, 16.0))
-        set_("grain_size", _number("grain_size", self.grain_size, 1.0, 16.0))
-        set_("blur", _number("blur", self.blur, 0.0, 8.0))
-        set_("seed", _number("seed", self.seed, 0, 2**31 - 1, integer=True))
-        _choice("grain_space", self.grain_space, GRAIN_SPACES)
-        if not isinstance(self.uv_map, str):
-            raise ValueError(f"uv_map must be a UV map name, got {self.uv_map!r}")
-        set_("grain_scale", _number("grain_scale", self.grain_scale, 0.05, 64.0))
-        set_("stroke_angle", _number("stroke_angle", self.stroke_angle, -360.0, 360.0))
-        set_("stroke_length", _number("stroke_length", self.stroke_length, 0.1, 1024.0))
-        set_("grain_jitter", _number("grain_jitter", self.grain_jitter, 0.0, 128.0))
-        set_("object_plane", _vector3("object_plane", self.object_plane, -1e3, 1e3))
-        set_("object_scale", _vector3("object_scale", self.object_scale, 1e-6, 1e9))
-        set_("uv_scale", _number("uv_scale", self.uv_scale, 1e-3, 1e7))
-        set_("smudge", _number("smudge", self.smudge, 0.0, 1.0))
-        _choice("light", self.light, LIGHTS)
-        if not isinstance(self.sun, str):
-            raise ValueError(f"sun must be an object name, got {self.sun!r}")
-        _choice("stage", self.stage, STAGES)
+        Step(self.levels)  # the step operator's own check of its levels
 
     # conversions -------------------------------------------------------------------------
     def to_dict(self) -> dict:
@@ -171,22 +95,13 @@ class CharcoalSettings:
         return (self.light, self.grain_space)
 
     def socket_values(self) -> dict:
-        """{(node name, input socket): value} for every value the settings set in the graph."""
+        """{(node name, input socket): value} for every value the settings set in the graph
+        (animatable ones included: the value their driver gives)."""
+        values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
+                  for row in MATERIAL if row.socket}
         spec = self.texture_spec()
-        enhance = {
-            "Operator": float(OPERATORS.index(self.operator)),
-            "Gamma": self.gamma,
-            "Levels": float(self.levels),
-            "Grain Scale": self.grain_scale,
-            "Stroke Angle": math.radians(self.stroke_angle),
-            "Grain Jitter": self.grain_jitter,
-            "Stroke Length": self.stroke_length,
-            "Texture Width": float(spec.width),
-            "Texture Height": float(spec.height),
-        }
-        smudge = {"Smudge": self.smudge, "Stage": float(STAGES.index(self.stage))}
-        values = {("Charcoal Enhance", k): v for k, v in enhance.items()}
-        values.update({("Charcoal Smudge", k): v for k, v in smudge.items()})
+        values[(ENHANCE_NODE, "Texture Width")] = float(spec.width)
+        values[(ENHANCE_NODE, "Texture Height")] = float(spec.height)
         if self.grain_space == "object":
             values[("Grain Mapping", "Rotation")] = self.object_plane
             values[("Grain Mapping", "Scale")] = self.object_scale

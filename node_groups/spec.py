@@ -78,12 +78,6 @@ class GraphSpec:
     version: int = 1
     description: str = ""
 
-    def node(self, name: str) -> Node:
-        for n in self.nodes:
-            if n.name == name:
-                return n
-        raise KeyError(name)
-
     @property
     def is_group(self) -> bool:
         return self.tree_type != "Material"

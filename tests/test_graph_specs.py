@@ -5,7 +5,7 @@ import pytest
 from charcoal.node_groups import CharcoalSettings, PRESETS, enhance_spec, material_spec, smudge_spec
 from charcoal.node_groups.graph import Graph, Out
 from charcoal.node_groups.settings import GRAIN_SPACES, LIGHTS
-from charcoal.node_groups.spec import GROUP_INPUT, GROUP_OUTPUT, Socket, SpecError, layout, signature, validate
+from charcoal.node_groups.spec import GROUP_INPUT, GROUP_OUTPUT, Link, Socket, SpecError, layout, signature, validate
 
 
 def all_specs():
@@ -46,7 +46,7 @@ def test_socket_values_address_real_sockets():
         if node in groups:
             assert socket in {s.name for s in groups[node].inputs}, (node, socket)
         else:
-            spec.node(node)  # raises KeyError if missing
+            assert node in {n.name for n in spec.nodes}, node
 
 
 def test_validator_catches_an_unlinked_output():
@@ -59,7 +59,8 @@ def test_validator_catches_an_unlinked_output():
 def test_validator_catches_an_input_linked_twice():
     g = Graph("Twice")
     g.add("ShaderNodeMath", "A", Value=g.add("ShaderNodeMath", "B")["Value"])
-    g.link(g.add("ShaderNodeMath", "C")["Value"], "A", "Value")
+    g._links.append(Link("C", "Value", "A", "Value"))
+    g.add("ShaderNodeMath", "C")
     with pytest.raises(SpecError, match="linked twice"):
         g.spec()
 

@@ -60,7 +60,8 @@ class Operator:
         raise NotImplementedError  # pragma: no cover - abstract
 
     def sample(self, n: int = 64) -> tuple[np.ndarray, np.ndarray]:
-        """n evenly spaced x in [0, 1] and C(x): the points a Blender curve needs."""
+        """n evenly spaced x in [0, 1] and C(x), to plot or export the operator's curve. Kept for
+        users of the textures API (README: op.sample(64)); the add-on itself does not call it."""
         if isinstance(n, bool) or not isinstance(n, (int, np.integer)) or n < 2:
             raise ValueError(f"n (sample count) must be an integer >= 2, got {n!r}")
         xs = np.linspace(0.0, 1.0, int(n))

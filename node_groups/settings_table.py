@@ -1,0 +1,265 @@
+"""The one table of settings: every setting of a material and of a scene's paper, one row each.
+
+Everything else is derived from these rows: the fields and validation of `CharcoalSettings`
+and `PaperSettings`, the group sockets' default/min/max, the add-on's properties and the
+custom properties' ranges, the drivers of animatable settings, the command line options, and
+the README's settings table (`markdown_table`; a test keeps README in step). Adding a setting
+is adding a row here (and the graph that uses it). Pure Python: no bpy.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..textures import validate
+from ..textures import PiecewiseLinear, Step, operator_from_dict
+
+OPERATORS = ("gamma", "curve", "step")
+LIGHTS = ("headlight", "sun", "scene")
+GRAIN_SPACES = ("object", "uv", "screen")
+STAGES = ("final", "shade", "enhanced", "grain")
+
+ENHANCE_NODE = "Charcoal Enhance"
+SMUDGE_NODE = "Charcoal Smudge"
+PAPER_NODE = "Charcoal Paper"
+
+DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
+
+# Python annotations of the dataclass fields, per kind.
+_ANNOTATIONS = {"float": "float", "int": "int", "choice": "str", "name": "str", "curve": "tuple",
+                "operator": "dict | None", "vector3": "tuple", "size": "int"}
+
+
+@dataclass(frozen=True)
+class Setting:
+    """One row: a setting, how it is checked, what it drives, and where it shows.
+
+    kind: float | int | choice | name | curve | operator | vector3 | size
+    hard: (min, max) enforced when a value is set; soft: the sliders' range (None: hard).
+    animates: stored as the material's custom property "charcoal_<name>" and driven into
+      `node`.`socket` by the driver `expression` of v (simple expressions only); else the
+      value lives in the material's stored record and is written to the socket directly.
+    flag: the `charcoal render` option ("" = none); section/label: the panel ("" = not shown).
+    """
+
+    name: str
+    kind: str
+    default: object
+    hard: tuple | None = None
+    soft: tuple | None = None
+    choices: tuple = ()
+    unit: str = ""
+    animates: bool = False
+    node: str = ""
+    socket: str = ""
+    expression: str = "v"
+    flag: str = ""
+    help: str = ""
+    section: str = ""
+    label: str = ""
+
+    @property
+    def annotation(self) -> str:
+        return _ANNOTATIONS[self.kind]
+
+    @property
+    def key(self) -> str:
+        """The material's custom property of an animatable setting."""
+        return f"charcoal_{self.name}"
+
+    @property
+    def slider(self) -> tuple | None:
+        return self.soft or self.hard
+
+    def check(self, value):
+        """`value` validated and normalised; ValueError naming the setting otherwise."""
+        kind, name = self.kind, self.name
+        if kind == "float":
+            return validate.number(name, value, *self.hard)
+        if kind == "int":
+            return validate.number(name, value, *self.hard, integer=True)
+        if kind == "size":
+            return validate.size(name, value)
+        if kind == "choice":
+            if value not in self.choices:
+                raise ValueError(f"{name} must be one of {', '.join(self.choices)}; got {value!r}")
+            return value
+        if kind == "name":
+            if not isinstance(value, str):
+                raise ValueError(f"{name} must be a name (text), got {value!r}")
+            return value
+        if kind == "curve":
+            return PiecewiseLinear(value).points
+        if kind == "operator":
+            if value is None:
+                return None
+            return (value if hasattr(value, "to_dict") else operator_from_dict(value)).to_dict()
+        if kind == "vector3":
+            try:
+                items = tuple(value)
+            except TypeError:
+                raise ValueError(f"{name} must be 3 numbers, got {value!r}") from None
+            if len(items) != 3:
+                raise ValueError(f"{name} must be 3 numbers, got {value!r}")
+            return tuple(validate.number(f"{name}[{i}]", v, *self.hard) for i, v in enumerate(items))
+        raise AssertionError(f"unknown kind {kind!r}")
+
+    def socket_value(self, value) -> float:
+        """What the setting's socket gets for `value` (the driver's expression, or an index)."""
+        if self.kind == "choice":
+            return float(self.choices.index(value))
+        return float(_evaluate(self.expression, float(value)))
+
+    def socket_options(self) -> dict:
+        """default/min/max of the group input this setting drives, in the socket's units."""
+        if self.kind == "choice":
+            return {"default": 0.0, "min": 0.0, "max": float(len(self.choices) - 1)}
+        low, high = self.hard
+        return {"default": self.socket_value(self.default), "min": self.socket_value(low),
+                "max": self.socket_value(high)}
+
+
+def _evaluate(expression: str, v: float) -> float:
+    # The driver's own expression, so the socket value is the one Blender's driver computes.
+    return eval(expression, {"__builtins__": {}}, {"v": v})  # noqa: S307 (our table's literals)
+
+
+MATERIAL = (
+    Setting("operator", "choice", "gamma", choices=OPERATORS, node=ENHANCE_NODE, socket="Operator",
+            flag="--operator", help="contrast enhancement operator C of the model: gamma x^gamma, curve "
+            "(piecewise-linear points), step (levels + 1 tones)", section="Contrast Enhancement", label="Operator"),
+    Setting("gamma", "float", 2.5, hard=(0.01, 20.0), soft=(0.1, 8.0), animates=True, node=ENHANCE_NODE,
+            socket="Gamma", flag="--gamma", help="the gamma operator's exponent (> 1 enhances contrast)",
+            section="Contrast Enhancement", label="Gamma"),
+    Setting("curve", "curve", ((0.0, 0.0), (0.35, 0.08), (0.75, 0.55), (1.0, 1.0)),
+            help="the curve operator's (x, y) points, kept in the material's Operator Curve node",
+            section="Contrast Enhancement", label="Curve"),
+    Setting("levels", "int", 3, hard=(1, 255), soft=(1, 8), animates=True, node=ENHANCE_NODE, socket="Levels",
+            flag="--levels", help="the step operator's number of steps", section="Contrast Enhancement",
+            label="Levels"),
+    Setting("texture_operator", "operator", None,
+            help="the CET's operator as a dict, fixed when applied (default: the model's; gamma 2.5 for a step)"),
+    Setting("density", "float", 1.0, hard=(0.0, 16.0), soft=(0.0, 4.0), unit="grains/texel", flag="--density",
+            help="grains per CET texel: softer charcoal is denser", section="Grain", label="Density"),
+    Setting("grain_size", "float", 1.0, hard=(1.0, 16.0), unit="texels", help="grain diameter",
+            section="Grain", label="Grain Size"),
+    Setting("blur", "float", 0.8, hard=(0.0, 8.0), unit="texels", help="blur of the CET",
+            section="Grain", label="Blur"),
+    Setting("seed", "int", 0, hard=(0, 2**31 - 1), help="random seed of the CET's grains"),
+    Setting("grain_space", "choice", "object", choices=GRAIN_SPACES, flag="--grain-space",
+            help="where the grain sticks: object (on the surface), uv, screen", section="Grain", label="Grain Space"),
+    Setting("uv_map", "name", "", help="UV map of the uv grain space (empty: the active one)",
+            section="Grain", label="UV Map"),
+    Setting("grain_scale", "float", 2.0, hard=(0.05, 64.0), soft=(0.5, 8.0), unit="px/texel", animates=True,
+            node=ENHANCE_NODE, socket="Grain Scale", flag="--grain-scale", help="pixels per CET texel",
+            section="Grain", label="Grain Scale"),
+    Setting("stroke_angle", "float", 45.0, hard=(-360.0, 360.0), unit="degrees", animates=True, node=ENHANCE_NODE,
+            socket="Stroke Angle", expression=DEGREES, flag="--stroke-angle",
+            help="direction of u, so of the strokes", section="Grain", label="Stroke Angle"),
+    Setting("stroke_length", "float", 12.0, hard=(0.1, 1024.0), soft=(1.0, 64.0), unit="texels", animates=True,
+            node=ENHANCE_NODE, socket="Stroke Length", help="a stroke ends after about this many texels",
+            section="Grain", label="Stroke Length"),
+    Setting("grain_jitter", "float", 16.0, hard=(0.0, 128.0), soft=(0.0, 32.0), unit="CET rows", animates=True,
+            node=ENHANCE_NODE, socket="Grain Jitter", help="CET rows cycled across strokes (0: the paper's "
+            "pure lookup)", section="Grain", label="Grain Jitter"),
+    Setting("object_plane", "vector3", (-1.5707963, 0.0, 0.0), hard=(-1e3, 1e3), unit="radians",
+            help="object space: the grain plane (Euler XYZ), the camera's view plane when applied"),
+    Setting("object_scale", "vector3", (100.0, 100.0, 100.0), hard=(1e-6, 1e9), unit="px/unit",
+            help="object space: pixels per object unit per axis at the framing when applied"),
+    Setting("uv_scale", "float", 1024.0, hard=(1e-3, 1e7), unit="px/UV unit", help="uv space: pixels per UV unit"),
+    Setting("smudge", "float", 0.0, hard=(0.0, 1.0), animates=True, node=SMUDGE_NODE, socket="Smudge",
+            flag="--smudge", help="0 grainy strokes only .. 1 the paper's smudged look",
+            section="Smudge and Light", label="Smudge"),
+    Setting("light", "choice", "headlight", choices=LIGHTS, flag="--light",
+            help="light at infinity of N.L: headlight (from the viewer), sun (a Sun object), scene (every light)",
+            section="Smudge and Light", label="Light"),
+    Setting("sun", "name", "", help="the Sun object of light sun", section="Smudge and Light", label="Sun"),
+    Setting("stage", "choice", "final", choices=STAGES, node=SMUDGE_NODE, socket="Stage", flag="--stage",
+            help="what the material shows (the paper's Figure 2): final, shade N.L, enhanced C(N.L), grain",
+            section="Smudge and Light", label="Stage"),
+)
+
+PAPER = (
+    Setting("strength", "float", 1.0, hard=(0.0, 1.0), node=PAPER_NODE, socket="Strength",
+            flag="--paper-strength", help="0 leaves the frame unchanged .. 1", section="Paper", label="Strength"),
+    Setting("coarseness", "float", 1.5, hard=(0.5, 512.0), soft=(0.5, 16.0), unit="pixels",
+            flag="--paper-coarseness", help="size of the paper's tooth (at most a tile / 8)",
+            section="Paper", label="Coarseness"),
+    Setting("light_angle", "float", 135.0, hard=(-360.0, 360.0), unit="degrees", help="where the relief is lit from"),
+    Setting("depth", "float", 0.2, hard=(0.0, 1.0), node=PAPER_NODE, socket="Depth",
+            help="how far below white the relief reaches", section="Paper", label="Depth"),
+    Setting("tile", "size", 512, hard=(2, validate.MAX_SIZE), unit="pixels", help="side of the repeating tile"),
+    Setting("seed", "int", 0, hard=(0, 2**31 - 1), help="random seed of the relief"),
+)
+
+
+def row(table, name: str) -> Setting:
+    """The row called `name` of `table`."""
+    return next(s for s in table if s.name == name)
+
+
+def socket_options(table, socket: str) -> dict:
+    """default/min/max for the group input `socket`, from the row that drives it."""
+    return next(s for s in table if s.socket == socket).socket_options()
+
+
+def animated(table=MATERIAL) -> tuple:
+    return tuple(s for s in table if s.animates)
+
+
+def table_fields(table):
+    """Class decorator: the rows as the fields (and defaults) of a frozen dataclass, whose
+    __post_init__ then checks every value through its row."""
+
+    def decorate(cls):
+        cls.__annotations__ = {s.name: s.annotation for s in table}
+        for s in table:
+            setattr(cls, s.name, s.default)
+        cls.TABLE = table
+        original = cls.__dict__.get("__post_init__")
+
+        def __post_init__(self):
+            for s in table:
+                object.__setattr__(self, s.name, s.check(getattr(self, s.name)))
+            if original is not None:
+                original(self)
+
+        cls.__post_init__ = __post_init__
+        return dataclass(frozen=True)(cls)
+
+    return decorate
+
+
+def _number(value) -> str:
+    return f"{value:g}" if isinstance(value, float) else str(value)
+
+
+def _range(s: Setting) -> str:
+    if s.kind == "choice":
+        return " \\| ".join(s.choices)
+    if s.hard is None:
+        return ""
+    return f"{_number(s.hard[0])} .. {_number(s.hard[1])}"
+
+
+def _default(s: Setting) -> str:
+    if s.kind == "curve":
+        return "4 points"
+    if s.default is None:
+        return "none"
+    if s.kind == "vector3":
+        return ", ".join(_number(v) for v in s.default)
+    if s.default == "":
+        return '""'
+    return _number(s.default)
+
+
+def markdown_table(table) -> str:
+    """The README's table of these settings (README must contain it verbatim)."""
+    lines = ["| setting | range | default | unit | animates | option | meaning |",
+             "| --- | --- | --- | --- | --- | --- | --- |"]
+    for s in table:
+        option = f"`{s.flag}`" if s.flag else ""
+        lines.append(f"| `{s.name}` | {_range(s)} | {_default(s)} | {s.unit} | {'yes' if s.animates else ''} | "
+                     f"{option} | {s.help} |")
+    return "\n".join(lines) + "\n"
