@@ -4,7 +4,8 @@ from __future__ import annotations
 
 import bpy
 
-from . import handlers, operators, panels, paper, properties, texture_cache
+from .engine import paper, texture_cache
+from .ui import handlers, operators, panels, properties
 
 CLASSES = operators.classes + panels.classes
 

@@ -17,8 +17,8 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from . import colour, compat, material as charcoal_material, paper as charcoal_paper
-from .messages import CharcoalError, info, warn
+from .engine import camera, colour, compat, material as charcoal_material, paper as charcoal_paper
+from .engine.messages import CharcoalError, info, warn
 
 __all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
 
@@ -65,38 +65,6 @@ def _meshes(objects) -> list:
     return meshes
 
 
-def pixels_per_unit(scene, point) -> float:
-    """Pixels that one world unit covers at `point`, seen through the scene's camera."""
-    camera = scene.camera
-    if camera is None:
-        return 100.0
-    pct = scene.render.resolution_percentage / 100.0
-    width, height = scene.render.resolution_x * pct, scene.render.resolution_y * pct
-    data = camera.data
-    # The sensor (or ortho scale) spans the fitted side: the larger one for AUTO.
-    fit = data.sensor_fit if data.sensor_fit != "AUTO" else ("HORIZONTAL" if width >= height else "VERTICAL")
-    pixels = width if fit == "HORIZONTAL" else height
-    if data.type == "ORTHO":
-        extent = data.ortho_scale
-    else:
-        depth = -(camera.matrix_world.inverted() @ point).z
-        sensor = data.sensor_height if data.sensor_fit == "VERTICAL" else data.sensor_width
-        extent = max(depth, 1e-6) * sensor / data.lens
-    return pixels / extent
-
-
-def object_grain_plane(scene, obj) -> tuple:
-    """(object_plane, object_scale) that make object-space grain look, from the camera at
-    this moment, like screen-space grain: the view plane carried into the object's space."""
-    rotation = obj.matrix_world.to_quaternion()
-    if scene.camera is not None:
-        view = scene.camera.matrix_world.to_quaternion()
-        rotation = view.inverted() @ rotation
-    per_unit = pixels_per_unit(scene, obj.matrix_world.translation)
-    scale = tuple(per_unit * abs(s) for s in obj.matrix_world.to_scale())
-    return tuple(rotation.to_euler("XYZ")), scale
-
-
 def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> CharcoalSettings:
     if settings.grain_space == "uv":
         missing = [o.name for o in meshes if not o.data.uv_layers]
@@ -106,7 +74,7 @@ def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> 
     if settings.grain_space == "object" and not {"object_plane", "object_scale"} & set(changes):
         # A shared material has one plane: the first object's (apply_each() for one each).
         bpy.context.view_layer.update()  # scripts may have moved things since the last update
-        plane, scale = object_grain_plane(scene, meshes[0])
+        plane, scale = camera.object_grain_plane(scene, meshes[0])
         settings = settings.updated(object_plane=plane, object_scale=scale)
     return settings
 
@@ -139,7 +107,7 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     chosen = _resolve_grain_space(_settings(settings, preset, changes), meshes, changes, scene)
     charcoal_material.check(chosen)  # fail before creating anything
     mat = _material_named(name) or bpy.data.materials.new(name)
-    charcoal_material.configure(mat, chosen, scene)
+    charcoal_material.set_settings(mat, chosen, scene)
     for obj in meshes:
         _assign(obj, mat)
     message = colour.use_display_values(scene)
@@ -160,14 +128,14 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
         raise CharcoalError(f"{getattr(material, 'name', material)!r} is not a Charcoal material")
     scene = scene or bpy.context.scene
     try:
-        settings = charcoal_material.settings_of(material).updated(**changes).with_pinned_texture()
+        settings = charcoal_material.read_settings(material).updated(**changes).with_pinned_texture()
     except ValueError as error:
         raise CharcoalError(str(error)) from None
     if "grain_space" in changes:  # the same fallback and framing as apply()
         users = [o for o in scene.objects if o.type == "MESH" and any(s.material == material for s in o.material_slots)]
         if users:
             settings = _resolve_grain_space(settings, users, changes, scene)
-    charcoal_material.configure(material, settings, scene)
+    charcoal_material.set_settings(material, settings, scene)
     return settings
 
 
@@ -177,7 +145,7 @@ def add_paper(scene=None, **changes):
     changes: strength (0..1), coarseness (pixels), light_angle (degrees), depth (0..1), tile.
     """
     scene = scene or bpy.context.scene
-    current = charcoal_paper.settings_of(scene) or PaperSettings()
+    current = charcoal_paper.read_settings(scene) or PaperSettings()
     try:
         settings = current.updated(**changes)
     except ValueError as error:
@@ -194,11 +162,32 @@ def remove_paper(scene=None) -> bool:
 
 def paper_settings(scene=None):
     """The scene's PaperSettings, or None without paper."""
-    return charcoal_paper.settings_of(scene or bpy.context.scene)
+    return charcoal_paper.read_settings(scene or bpy.context.scene)
 
 
-settings_of = charcoal_material.settings_of
-is_charcoal = charcoal_material.is_charcoal
+def settings_of(material) -> CharcoalSettings:
+    """The Charcoal material's settings as they stand now (keys and drivers included)."""
+    return charcoal_material.read_settings(material)
+
+
+def is_charcoal(material) -> bool:
+    """True for a material that Charcoal made (any version)."""
+    return charcoal_material.is_charcoal(material)
+
+
+MIN_SIDE, MAX_SIDE = 16, 16384  # pixels a side: the command line and render() agree
+
+
+def check_resolution(resolution) -> tuple:
+    """(width, height) as whole pixels, each side in [MIN_SIDE, MAX_SIDE]; CharcoalError else."""
+    try:
+        width, height = (int(v) for v in resolution)
+    except (TypeError, ValueError):
+        raise CharcoalError(f"resolution must be (width, height), got {resolution!r}") from None
+    if not (MIN_SIDE <= width <= MAX_SIDE and MIN_SIDE <= height <= MAX_SIDE):
+        raise CharcoalError(f"resolution must be between {MIN_SIDE} and {MAX_SIDE} pixels a side, "
+                            f"got {width} x {height}")
+    return width, height
 
 
 def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE") -> Path:
@@ -215,12 +204,7 @@ def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE
     if not path.parent.is_dir():
         raise CharcoalError(f"output folder {path.parent} does not exist")
     if resolution is not None:
-        try:
-            width, height = (int(v) for v in resolution)
-        except (TypeError, ValueError):
-            raise CharcoalError(f"resolution must be (width, height), got {resolution!r}") from None
-        if not (1 <= width <= 16384 and 1 <= height <= 16384):
-            raise CharcoalError(f"resolution must be between 1 and 16384 pixels, got {width} x {height}")
+        width, height = check_resolution(resolution)
     if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or not 1 <= samples <= 4096):
         raise CharcoalError(f"samples must be a whole number in [1, 4096], got {samples!r}")
     render_settings = scene.render

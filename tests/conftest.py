@@ -17,6 +17,6 @@ def bpy_module():
     bpy.ops.wm.read_homefile(app_template="")
     yield bpy
     # Handlers left behind crash or hang some versions at exit (BLENDER_API.md).
-    from charcoal.charcoal_addon import paper
+    from charcoal.charcoal_addon.engine import paper
 
     paper.remove_handler()

@@ -1,8 +1,13 @@
-"""Small Blender test scenes built from primitives, and reading renders back as arrays."""
+"""The tests' one set of helpers: small Blender scenes built from primitives, renders read back
+as arrays, the `charcoal` command run as a user runs it, and what the add-on registered."""
 
 from __future__ import annotations
 
 import math
+import os
+import subprocess
+import sys
+from pathlib import Path
 
 import numpy as np
 
@@ -27,7 +32,7 @@ def sphere_scene(size=96, ortho_scale=2.4, segments=256, rings=128):
     """A smooth unit sphere at the origin, an orthographic camera on +Z, white world."""
     import bpy
 
-    from charcoal.charcoal_addon import scene_setup
+    from charcoal.charcoal_addon.batch import scene_setup
 
     scene = scene_setup.empty_scene()
     bpy.ops.mesh.primitive_uv_sphere_add(segments=segments, ring_count=rings, radius=1.0)
@@ -101,5 +106,29 @@ def block_means(image: np.ndarray, block: int) -> np.ndarray:
     return image[:h, :w].reshape(h // block, block, w // block, block).mean(axis=(1, 3))
 
 
-__all__ = ["image_array", "link_material", "sphere_scene", "sphere_normal_dot_view", "render", "sun_rotation_towards",
+ROOT = Path(__file__).resolve().parent.parent
+IN_BLENDER_SCRIPT = ROOT / "charcoal_addon" / "batch" / "run_in_blender.py"
+
+
+def run_cli(args, tmp_path=None, script=False, timeout=600, cwd=None):
+    """`charcoal ARGS` in a fresh interpreter (or through the in-Blender script), with a
+    private Blender user folder under tmp_path; returns the CompletedProcess."""
+    env = dict(os.environ)
+    if tmp_path is not None:
+        env["BLENDER_USER_RESOURCES"] = str(Path(tmp_path) / "blender-user")
+    command = ([sys.executable, str(IN_BLENDER_SCRIPT), "--"] if script
+               else [sys.executable, "-m", "charcoal.charcoal_addon.batch.cli"])
+    return subprocess.run(command + [str(a) for a in args], capture_output=True, text=True, timeout=timeout,
+                          env=env, cwd=cwd or tmp_path)
+
+
+def ours(bpy):
+    """What the add-on has registered: its classes, its handlers, its Material property."""
+    classes = sorted(n for n in dir(bpy.types) if n.startswith("CHARCOAL_"))
+    handlers = [h for name in ("load_post", "render_pre") for h in getattr(bpy.app.handlers, name)
+                if "charcoal" in getattr(h, "__module__", "")]
+    return classes, handlers, hasattr(bpy.types.Material, "charcoal")
+
+
+__all__ = ["ROOT", "run_cli", "ours", "image_array", "link_material", "sphere_scene", "sphere_normal_dot_view", "render", "sun_rotation_towards",
            "high_frequency_energy", "rank_correlation", "block_means", "math"]

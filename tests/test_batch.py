@@ -8,15 +8,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+from scenes import IN_BLENDER_SCRIPT, run_cli
+
 pytestmark = pytest.mark.blender
-
-
-def run(args, tmp_path, script=False):
-    env = dict(os.environ, BLENDER_USER_RESOURCES=str(tmp_path / "blender-user"))
-    command = ([sys.executable, str(ROOT / "charcoal_addon" / "run_in_blender.py"), "--"] if script
-               else [sys.executable, "-m", "charcoal.charcoal_addon.cli"])
-    return subprocess.run(command + args, capture_output=True, text=True, timeout=600, env=env, cwd=tmp_path)
 
 
 def read(path):
@@ -26,7 +20,7 @@ def read(path):
 
 
 def test_turntable_writes_a_sequence_with_progress_and_summary(tmp_path):
-    result = run(["render", "--turntable", "4", "-o", str(tmp_path / "turn.png"), "--resolution", "64x48",
+    result = run_cli(["render", "--turntable", "4", "-o", str(tmp_path / "turn.png"), "--resolution", "64x48",
                   "--samples", "1", "--no-paper"], tmp_path)
     assert result.returncode == 0, result.stderr[-2000:]
     frames = sorted(tmp_path.glob("turn_*.png"))
@@ -51,13 +45,13 @@ def test_blend_file_with_collection_and_frame_range(tmp_path, bpy_module):
     scene.render.resolution_x, scene.render.resolution_y = 80, 60
     blend = tmp_path / "shot.blend"
     bpy.ops.wm.save_as_mainfile(filepath=str(blend))
-    result = run(["render", "--blend", str(blend), "--collection", "Heroes", "--frames", "2-3", "--samples", "1",
+    result = run_cli(["render", "--blend", str(blend), "--collection", "Heroes", "--frames", "2-3", "--samples", "1",
                   "--preset", "smudged", "-o", str(tmp_path / "shot_####.png")], tmp_path)
     assert result.returncode == 0, result.stderr[-2000:]
     assert sorted(p.name for p in tmp_path.glob("shot_*.png")) == ["shot_0002.png", "shot_0003.png"]
     assert read(tmp_path / "shot_0002.png").shape == (60, 80)  # the .blend's own resolution
     # In process, to look inside: the preset went on the collection's meshes only.
-    from charcoal.charcoal_addon.render_job import RenderJob, run_render_job
+    from charcoal.charcoal_addon.batch.render_job import RenderJob, run_render_job
 
     run_render_job(RenderJob(mesh=None, blend=str(blend), collection="Heroes", preset="smudged", samples=1,
                              resolution=None, output=tmp_path / "inside.png", paper=None))
@@ -75,7 +69,7 @@ def test_script_draws_the_open_file(tmp_path, bpy_module):
         "import bpy, runpy, sys\n"
         f"bpy.ops.wm.open_mainfile(filepath={str(tmp_path / 'cube.blend')!r})\n"
         f"sys.argv = ['blender', '--', 'render', '-o', {str(tmp_path / 'cube.png')!r}, '--samples', '1', '--no-paper']\n"
-        f"runpy.run_path({str(ROOT / 'charcoal_addon' / 'run_in_blender.py')!r}, run_name='__main__')\n"
+        f"runpy.run_path({str(IN_BLENDER_SCRIPT)!r}, run_name='__main__')\n"
     )
     bpy = bpy_module
     bpy.context.scene.render.resolution_x, bpy.context.scene.render.resolution_y = 64, 64
@@ -96,14 +90,14 @@ def test_script_draws_the_open_file(tmp_path, bpy_module):
 def test_batch_options_are_validated(tmp_path, args, words):
     (tmp_path / "m.obj").write_text("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
     args = [str(tmp_path / "m.obj") if a == "MESH" else a for a in args]
-    result = run(args + ["-o", str(tmp_path / "x.png")], tmp_path)
+    result = run_cli(args + ["-o", str(tmp_path / "x.png")], tmp_path)
     assert result.returncode == 2
     lines = [l for l in result.stderr.splitlines() if l.startswith("charcoal:")]
     assert len(lines) == 1 and words in lines[0], result.stderr[-1000:]
 
 
 def test_frame_paths():
-    from charcoal.charcoal_addon.render_job import frame_path
+    from charcoal.charcoal_addon.batch.render_job import frame_path
 
     assert frame_path(Path("/o/a.png"), 7).name == "a_0007.png"
     assert frame_path(Path("/o/a_###.png"), 7).name == "a_007.png"

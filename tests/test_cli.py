@@ -1,21 +1,15 @@
 """`charcoal textures`: writes the bank; bad input gives one line and a non-zero exit."""
 
 import json
-import subprocess
-import sys
 
 import pytest
 
-
-def run_cli(*args):
-    return subprocess.run(
-        [sys.executable, "-m", "charcoal.charcoal_addon.cli", *args], capture_output=True, text=True, timeout=120
-    )
+from scenes import run_cli
 
 
 def test_textures_writes_pngs_and_a_manifest(tmp_path):
     out = tmp_path / "bank"
-    result = run_cli("textures", "--out", str(out), "--size", "64", "--gamma", "2", "--density", "0.5")
+    result = run_cli(["textures", "--out", str(out), "--size", "64", "--gamma", "2", "--density", "0.5"], timeout=120)
     assert result.returncode == 0, result.stderr
     manifest = json.loads((out / "bank.json").read_text())
     files = sorted(p.name for p in out.glob("*.png"))
@@ -29,7 +23,7 @@ def test_textures_writes_pngs_and_a_manifest(tmp_path):
 def test_contact_sheet(tmp_path):
     from PIL import Image
 
-    result = run_cli("textures", "--out", str(tmp_path), "--size", "64", "--contact-sheet")
+    result = run_cli(["textures", "--out", str(tmp_path), "--size", "64", "--contact-sheet"], timeout=120)
     assert result.returncode == 0, result.stderr
     sheet = Image.open(tmp_path / "contact_sheet.png")
     assert sheet.width > 4 * 64 and sheet.height > 4 * 64
@@ -50,7 +44,7 @@ def test_contact_sheet(tmp_path):
 )
 def test_bad_input_exits_non_zero_with_one_line(tmp_path, args, words):
     args = [str(tmp_path / a) if a == "X" else a for a in args]
-    result = run_cli(*args)
+    result = run_cli(args, timeout=120)
     assert result.returncode == 2
     lines = result.stderr.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith("charcoal: error:") and words in lines[0]

@@ -1,9 +1,10 @@
 """The extension as Blender sees it: a valid manifest, and a bank built at registration."""
 
-from pathlib import Path
+import pytest
 
+from scenes import ROOT
 
-ROOT = Path(__file__).resolve().parent.parent
+pytestmark = pytest.mark.blender
 
 
 def test_manifest_passes_blenders_validator(bpy_module):
@@ -13,7 +14,8 @@ def test_manifest_passes_blenders_validator(bpy_module):
 
 
 def test_register_builds_the_bank_in_a_user_folder(bpy_module, tmp_path):
-    from charcoal.charcoal_addon import addon, texture_cache
+    from charcoal.charcoal_addon import addon
+    from charcoal.charcoal_addon.engine import texture_cache
 
     texture_cache.forget_bank()
     addon.register()

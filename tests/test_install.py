@@ -9,21 +9,20 @@ from pathlib import Path
 
 import pytest
 
-ROOT = Path(__file__).resolve().parent.parent
+from scenes import ROOT, run_cli
 pytestmark = pytest.mark.blender
 
 INSIDE_BLENDER = textwrap.dedent('''
     import importlib, sys
     import addon_utils, bpy
 
-    zip_path, out = sys.argv[1], sys.argv[2]
+    zip_path, out, tests = sys.argv[1], sys.argv[2], sys.argv[3]
     module = "bl_ext.user_default.charcoal"
+    sys.path.insert(0, tests)
+    import scenes
 
     def ours():
-        classes = sorted(n for n in dir(bpy.types) if n.startswith("CHARCOAL_"))
-        handlers = [h for name in ("load_post", "render_pre") for h in getattr(bpy.app.handlers, name)
-                    if "charcoal" in getattr(h, "__module__", "")]
-        return classes, handlers, hasattr(bpy.types.Material, "charcoal")
+        return scenes.ours(bpy)
 
     assert ours() == ([], [], False), ours()
     bpy.ops.extensions.package_install_files(filepath=zip_path, repo="user_default", enable_on_install=True)
@@ -31,7 +30,7 @@ INSIDE_BLENDER = textwrap.dedent('''
     classes, handlers, prop = ours()
     assert "CHARCOAL_PT_view3d" in classes and "CHARCOAL_OT_apply_material" in classes and prop and handlers
     api = importlib.import_module(module + ".charcoal_addon.api")
-    cache = importlib.import_module(module + ".charcoal_addon.texture_cache")
+    cache = importlib.import_module(module + ".charcoal_addon.engine.texture_cache")
     folder = cache.ensure_bank().folder
     assert str(folder).startswith(bpy.utils.extension_path_user(module)), folder  # the extension's user folder
     cube = bpy.data.objects["Cube"]
@@ -58,9 +57,7 @@ def test_zip_leaves_out_tests_ci_and_caches(tmp_path):
 
 
 def build(tmp_path) -> Path:
-    env = dict(os.environ, BLENDER_USER_RESOURCES=str(tmp_path / "build-user"))
-    result = subprocess.run([sys.executable, "-m", "charcoal.charcoal_addon.cli", "build", "--out",
-                             str(tmp_path / "dist")], capture_output=True, text=True, timeout=300, env=env)
+    result = run_cli(["build", "--out", tmp_path / "dist"], tmp_path, timeout=300)
     assert result.returncode == 0, result.stderr[-2000:]
     return next((tmp_path / "dist").glob("charcoal-*.zip"))
 
@@ -71,7 +68,7 @@ def test_installed_extension_applies_renders_and_cycles_cleanly(tmp_path):
     script.write_text("import bpy\n" + INSIDE_BLENDER)
     env = dict(os.environ, BLENDER_USER_RESOURCES=str(tmp_path / "user"))
     out = tmp_path / "installed.png"
-    result = subprocess.run([sys.executable, str(script), str(zip_path), str(out)], capture_output=True, text=True,
+    result = subprocess.run([sys.executable, str(script), str(zip_path), str(out), str(ROOT / "tests")], capture_output=True, text=True,
                             timeout=600, env=env, cwd=tmp_path)
     assert result.returncode == 0 and "INSTALL-OK" in result.stdout, (result.stdout[-1500:], result.stderr[-2500:])
     assert out.is_file()

@@ -125,7 +125,9 @@ def _lit_and_dark_rims(image, radius, light_x):
 def test_closure_dissolves_the_lit_silhouette(sphere, tmp_path):
     import bpy
 
-    from charcoal.charcoal_addon import api, scene_setup
+    from charcoal.charcoal_addon import api
+
+    from charcoal.charcoal_addon.batch import scene_setup
 
     scene, obj = sphere
     sun = scene_setup.add_sun(scene, rotation=sun_rotation_towards((1.0, 0.0, 0.35)))
@@ -145,7 +147,9 @@ def test_closure_dissolves_the_lit_silhouette(sphere, tmp_path):
 
 def test_sun_direction_follows_the_animated_sun(sphere, tmp_path):
 
-    from charcoal.charcoal_addon import api, scene_setup
+    from charcoal.charcoal_addon import api
+
+    from charcoal.charcoal_addon.batch import scene_setup
 
     scene, obj = sphere
     sun = scene_setup.add_sun(scene)
@@ -167,7 +171,8 @@ def test_sun_direction_follows_the_animated_sun(sphere, tmp_path):
 
 
 def test_scene_lights_through_shader_to_rgb(sphere, tmp_path):
-    from charcoal.charcoal_addon import api, scene_setup
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.batch import scene_setup
 
     scene, obj = sphere
     scene_setup.add_sun(scene, rotation=(0.0, 0.0, 0.0))  # light from the camera's side (+Z)

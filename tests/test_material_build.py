@@ -61,7 +61,8 @@ def test_parameter_changes_never_relink(bpy_module, cube):
 
 
 def test_light_and_grain_space_rebuild_the_tree(bpy_module, cube):
-    from charcoal.charcoal_addon import api, scene_setup
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.batch import scene_setup
 
     mat = api.apply([cube])
     sun = scene_setup.add_sun(bpy_module.context.scene)
@@ -166,7 +167,7 @@ def run_cli(*args, env_dir):
     import os
 
     env = dict(os.environ, BLENDER_USER_RESOURCES=str(env_dir))
-    return subprocess.run([sys.executable, "-m", "charcoal.charcoal_addon.cli", *args], capture_output=True,
+    return subprocess.run([sys.executable, "-m", "charcoal.charcoal_addon.batch.cli", *args], capture_output=True,
                           text=True, timeout=600, env=env)
 
 

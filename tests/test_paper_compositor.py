@@ -105,7 +105,7 @@ def _links(tree):
 
 def _user_graph(bpy, scene):
     """A compositor the user made: Render Layers -> their own node -> the output."""
-    from charcoal.charcoal_addon import compat
+    from charcoal.charcoal_addon.engine import compat
 
     tree = compat.compositor_tree(scene)
     output = compat.compositor_output(tree)

@@ -9,7 +9,7 @@ import pytest
 from charcoal.node_groups import CharcoalSettings, enhance_spec, smudge_spec
 from charcoal.node_groups.paper_compositor import PaperSettings, paper_spec
 from charcoal.node_groups.settings_table import MATERIAL, PAPER, Setting, animated, markdown_table
-from charcoal.charcoal_addon.options import add_paper_options, add_setting_options, paper_changes, setting_changes
+from charcoal.charcoal_addon.batch.options import add_paper_options, add_setting_options, paper_changes, setting_changes
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 

@@ -16,7 +16,8 @@ FIXTURE = Path(__file__).resolve().parent / "data" / "v0_1_material.blend"
 
 def test_v0_1_file_opens_reads_back_and_renders(bpy_module, tmp_path):
     bpy = bpy_module
-    from charcoal.charcoal_addon import api, handlers
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.ui import handlers
 
     bpy.ops.wm.open_mainfile(filepath=str(FIXTURE))
     handlers.repair_images()  # what the add-on's load handler does after a file loads

@@ -8,7 +8,7 @@ import textwrap
 import numpy as np
 import pytest
 
-from scenes import image_array
+from scenes import image_array, ours
 
 pytestmark = pytest.mark.blender
 
@@ -77,7 +77,8 @@ def draw(panel_cls, context):
 
 
 def test_panels_poll_and_draw(addon):
-    from charcoal.charcoal_addon import api, panels
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.ui import panels
 
     bpy = addon
     context = bpy.context
@@ -192,7 +193,8 @@ RENDER_WITHOUT_ADDON = textwrap.dedent('''
 
 
 def test_saved_file_renders_identically_without_the_addon(addon, tmp_path):
-    from charcoal.charcoal_addon import api, texture_cache
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import texture_cache
 
     bpy = addon
     mat = api.apply([bpy.data.objects["Cube"]], preset="smudged")
@@ -244,20 +246,17 @@ def test_unregister_removes_everything(bpy_module):
 
     bpy = bpy_module
 
-    def ours():
-        return (sorted(n for n in dir(bpy.types) if n.startswith("CHARCOAL_")),
-                [h for h in bpy.app.handlers.load_post if "charcoal" in h.__module__],
-                hasattr(bpy.types.Material, "charcoal"))
-
-    assert ours() == ([], [], False)
+    assert ours(bpy) == ([], [], False)
     addon.register()
-    assert ours()[0] and ours()[1] and ours()[2]
+    classes, handlers, prop = ours(bpy)
+    assert classes and handlers and prop
     addon.unregister()
-    assert ours() == ([], [], False)
+    assert ours(bpy) == ([], [], False)
 
 
 def test_user_style_round_trips_through_the_extension_folder(addon, tmp_path):
-    from charcoal.charcoal_addon import api, styles
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.ui import styles
 
     bpy = addon
     mat = api.apply([bpy.data.objects["Cube"]], gamma=3.2, density=0.5, smudge=0.3, stroke_angle=-20.0,
@@ -291,6 +290,6 @@ def test_paper_properties_drive_the_compositor(addon):
 
 def test_operators_are_in_a_menu_for_f3_search(addon):
     bpy = addon
-    from charcoal.charcoal_addon import operators
+    from charcoal.charcoal_addon.ui import operators
 
     assert operators.menu_entry in bpy.types.VIEW3D_MT_object._dyn_ui_initialize()

@@ -129,10 +129,12 @@ DEFAULT_DENSITIES = (0.25, 0.5, 1.0, 2.0)
 DEFAULT_COARSENESS = (1.0, 2.0, 4.0)
 
 
-def default_specs() -> list:
-    """The bank the add-on installs: 12 CETs and 3 papers."""
-    cets = [CETSpec(Gamma(g), d) for g in DEFAULT_GAMMAS for d in DEFAULT_DENSITIES]
-    papers = [PaperSpec(coarseness=c, seed=i) for i, c in enumerate(DEFAULT_COARSENESS)]
+def default_specs(size: int = 512, seed: int = 0, gammas=None, densities=None) -> list:
+    """The bank the add-on installs (12 CETs and 3 papers), or that grid of other gammas or
+    densities, at another size or seed (each paper gets seed + its index)."""
+    cets = [CETSpec(Gamma(g), d, width=size, height=size, seed=seed)
+            for g in gammas or DEFAULT_GAMMAS for d in densities or DEFAULT_DENSITIES]
+    papers = [PaperSpec(coarseness=c, width=size, height=size, seed=seed + i) for i, c in enumerate(DEFAULT_COARSENESS)]
     return cets + papers
 
 

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import platform
 import tempfile
 import time
@@ -15,7 +16,18 @@ from pathlib import Path
 
 import numpy as np
 
-MODELS = Path(__file__).resolve().parents[3] / "shared" / "models"
+# The scanned models are not in the repository: they live beside it (../shared/models), or
+# wherever CHARCOAL_MODELS points. Without them the bunny rows are skipped, saying so.
+MODELS = Path(os.environ.get("CHARCOAL_MODELS", Path(__file__).resolve().parents[3] / "shared" / "models"))
+BUNNY = MODELS / "stanford-bunny.obj"
+
+
+def have_bunny(what: str) -> bool:
+    """True if the bunny is there; else says which bench is skipped and where it looked."""
+    if BUNNY.is_file():
+        return True
+    print(f"bench: skipping {what}: no {BUNNY.name} in {MODELS} (outside the repository; set CHARCOAL_MODELS)")
+    return False
 
 
 def best_of(fn, repeat: int = 7) -> float:
@@ -84,11 +96,13 @@ def _bench_scene(mesh: str):
     """A bench scene: the bunny (~69k triangles) or a 1M-triangle sphere, camera, sun."""
     import bpy
 
-    from charcoal.charcoal_addon import compat, scene_setup
+    from charcoal.charcoal_addon.engine import compat
+
+    from charcoal.charcoal_addon.batch import scene_setup
 
     scene = scene_setup.empty_scene()
     if mesh == "bunny":
-        objects = scene_setup.import_mesh(str(MODELS / "stanford-bunny.obj"))
+        objects = scene_setup.import_mesh(str(BUNNY))
     elif mesh == "sphere1m":
         bpy.ops.mesh.primitive_uv_sphere_add(segments=1024, ring_count=512)
         objects = [bpy.context.active_object]
@@ -109,7 +123,7 @@ def _bench_scene(mesh: str):
 
 
 def _diffuse_material(bpy):
-    from charcoal.charcoal_addon import compat
+    from charcoal.charcoal_addon.engine import compat
 
     mat = bpy.data.materials.new("Plain Diffuse")
     compat.ensure_material_nodes(mat)
@@ -128,6 +142,8 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
 
     rows = []
     for mesh in meshes:
+        if mesh == "bunny" and not have_bunny("the bunny's material rows"):
+            continue
         scene, objects, sun, triangles = _bench_scene(mesh)
         diffuse = _diffuse_material(bpy)
 
@@ -201,7 +217,7 @@ def _read_png(path) -> np.ndarray:
 def _vector_pass(bpy, scene, path) -> np.ndarray:
     """Blender's vector pass of the current frame (pixels; x right, y up): routed to the
     compositor output for one render, saved as a float EXR and read back."""
-    from charcoal.charcoal_addon import compat
+    from charcoal.charcoal_addon.engine import compat
 
     tree = compat.compositor_tree(scene)
     output = compat.compositor_output(tree)
@@ -259,19 +275,23 @@ def bench_temporal(frames_per_turn=72, frames=6, size=192) -> list[dict]:
 
     With the sun turning with the model the shade is fixed on the surface, which isolates where
     the grain is anchored; with a fixed sun the shade, and so the CET row, changes too."""
+    if not have_bunny("temporal coherence"):
+        return []
     import tempfile
 
     import bpy
 
-    from charcoal.charcoal_addon import api, scene_setup
-    from charcoal.charcoal_addon.render_job import add_turntable
+    from charcoal.charcoal_addon import api
+
+    from charcoal.charcoal_addon.batch import scene_setup
+    from charcoal.charcoal_addon.batch.render_job import add_turntable
 
     rows = []
     folder = Path(tempfile.mkdtemp(prefix="charcoal-temporal-"))
     for light in ("turning", "fixed"):
         for space in ("object", "screen"):
             scene = scene_setup.empty_scene()
-            objects = scene_setup.import_mesh(str(MODELS / "stanford-bunny.obj"))
+            objects = scene_setup.import_mesh(str(BUNNY))
             scene_setup.weld_and_smooth(objects)
             scene.render.resolution_x = scene.render.resolution_y = size
             scene_setup.paper_world(scene)
@@ -322,9 +342,6 @@ def print_table(rows: list[dict]) -> None:
 
 
 def main(argv=None) -> int:
-    import os
-    import tempfile
-
     # Keep Blender's user config out of $HOME (set before bpy is first imported).
     os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="charcoal-bench-"))
     parser = argparse.ArgumentParser(description=__doc__)

@@ -15,9 +15,8 @@ from __future__ import annotations
 
 import bpy
 
-from ..node_groups.settings_table import MATERIAL, PAPER
-from . import api
-from .messages import CharcoalError
+from ...node_groups.settings_table import MATERIAL, PAPER
+from .. import api
 
 # The material rows with a panel field here: shown, not animated, a plain value (the curve has
 # its own widget).
@@ -30,14 +29,20 @@ def _first_sun(scene) -> str:
     return next((o.name for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN"), "")
 
 
+def _quietly(call, *args, **kwargs) -> None:
+    """An API call from a set function, which cannot report: a CharcoalError is printed, and
+    the setting stays as it was (the API checks before it changes anything)."""
+    try:
+        call(*args, **kwargs)
+    except api.CharcoalError as error:
+        print(f"charcoal: {error}")
+
+
 def _configure(material, changes: dict) -> None:
     if changes.get("light") == "sun" and not api.settings_of(material).sun:
         # The first Sun of the scene, so the switch to a sun works from the panel.
         changes["sun"] = _first_sun(bpy.context.scene)
-    try:
-        api.configure(material, **changes)
-    except CharcoalError as error:  # a set function cannot report: the material stays as it was
-        print(f"charcoal: {error}")
+    _quietly(api.configure, material, **changes)
 
 
 def _material_accessors(row):
@@ -62,10 +67,7 @@ def _paper_accessors(row):
         if api.paper_settings(scene) is None:
             print("charcoal: this scene has no paper: turn it on first")
             return
-        try:
-            api.add_paper(scene, **{row.name: value})
-        except CharcoalError as error:
-            print(f"charcoal: {error}")
+        _quietly(api.add_paper, scene, **{row.name: value})
 
     return get, set
 
@@ -91,11 +93,7 @@ def _paper_enabled_get(self):
 
 
 def _paper_enabled_set(self, value):
-    scene = self.id_data
-    try:
-        api.add_paper(scene) if value else api.remove_paper(scene)
-    except CharcoalError as error:
-        print(f"charcoal: {error}")
+    _quietly(api.add_paper if value else api.remove_paper, self.id_data)
 
 
 def _group(name, rows, accessors, **extra):

@@ -10,7 +10,7 @@ import os
 
 import bpy
 
-from ..textures import ensure_texture
+from ...textures import ensure_texture
 from . import texture_cache
 
 

@@ -12,8 +12,9 @@ import json
 
 import bpy
 
-from ..node_groups.paper_compositor import PAPER_IMAGE_NODE, PAPER_NODE, PaperSettings, paper_spec
+from ...node_groups.paper_compositor import PAPER_IMAGE_NODE, PAPER_NODE, PaperSettings, paper_spec
 from . import compat, images
+from .camera import frame_size
 from .messages import CharcoalError
 from .node_builder import ensure_group
 
@@ -38,25 +39,20 @@ def paper_node(scene):
     return tree.nodes.get(PAPER_NODE) if tree is not None else None
 
 
-def settings_of(scene) -> PaperSettings | None:
+def read_settings(scene) -> PaperSettings | None:
     text = scene.get(SETTINGS_KEY)
     return PaperSettings(**json.loads(text)) if text and paper_node(scene) else None
-
-
-def _frame_size(scene) -> tuple:
-    pct = scene.render.resolution_percentage / 100.0
-    return max(1, int(scene.render.resolution_x * pct)), max(1, int(scene.render.resolution_y * pct))
 
 
 def refresh_frame_image(scene) -> None:
     """On versions that cannot wrap past an image, give the group a frame-sized paper."""
     if compat.pick(compat.WRAP_TILES_PAST_IMAGE):
         return
-    settings, node = settings_of(scene), paper_node(scene)
+    settings, node = read_settings(scene), paper_node(scene)
     if settings is None or node is None:
         return
     tile = images.load_texture(settings.texture_spec())
-    frame = images.frame_sized(tile, *_frame_size(scene), name=FRAME_IMAGE)
+    frame = images.frame_sized(tile, *(max(1, int(side)) for side in frame_size(scene)), name=FRAME_IMAGE)
     group_image = node.node_tree.nodes[PAPER_IMAGE_NODE]
     if group_image.image != frame:
         group_image.image = frame
@@ -133,7 +129,7 @@ def show_in_viewports() -> int:
     for screen in bpy.data.screens:
         for area in screen.areas:
             for space in area.spaces:
-                if space.type == "VIEW_3D" and hasattr(space.shading, "use_compositor"):
+                if space.type == "VIEW_3D" and compat.has_viewport_compositor(space.shading):
                     if space.shading.use_compositor == "DISABLED":
                         space.shading.use_compositor = "CAMERA"
                     count += 1

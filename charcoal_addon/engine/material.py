@@ -11,9 +11,9 @@ import json
 
 import bpy
 
-from ..node_groups import CharcoalSettings, enhance_spec, material_spec, smudge_spec
-from ..node_groups.charcoal_material import CURVE_NODE, IMAGE_NODE, MAPPING_NODE, SUN_NODE
-from ..node_groups.settings_table import MATERIAL, animated, row
+from ...node_groups import CharcoalSettings, enhance_spec, material_spec, smudge_spec
+from ...node_groups.charcoal_material import CURVE_NODE, IMAGE_NODE, MAPPING_NODE, SUN_NODE
+from ...node_groups.settings_table import MATERIAL, animated, row
 from . import compat, drivers, images
 from .messages import CharcoalError
 from .node_builder import ensure_group, ensure_tree
@@ -43,7 +43,7 @@ def _live(material, row, stored_values):
     return stored_values.get(row.name, row.default)
 
 
-def settings_of(material) -> CharcoalSettings:
+def read_settings(material) -> CharcoalSettings:
     """The material's settings: the stored record, the animatable ones from their custom
     properties as they stand now, and the curve as its node holds it (the curve widget edits
     the node, so the node is the curve's home)."""
@@ -103,7 +103,7 @@ def _set_value(socket, value) -> None:
         socket.default_value = value
 
 
-def configure(material, settings: CharcoalSettings, scene) -> bool:
+def set_settings(material, settings: CharcoalSettings, scene) -> bool:
     """Give `material` these settings (build its tree if needed). True if the tree was rebuilt.
 
     Everything that can fail is checked before the material is touched.
@@ -117,7 +117,7 @@ def configure(material, settings: CharcoalSettings, scene) -> bool:
         # A rebuilt group has a new interface: every other charcoal material relinks to it.
         for other in bpy.data.materials:
             if other != material and other.library is None and is_charcoal(other) and other.node_tree:
-                configure(other, settings_of(other), scene)
+                set_settings(other, read_settings(other), scene)
     compat.ensure_material_nodes(material)
     tree = material.node_tree
     rebuilt = ensure_tree(tree, spec)

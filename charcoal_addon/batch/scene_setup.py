@@ -8,8 +8,8 @@ from pathlib import Path
 import bpy
 from mathutils import Vector
 
-from . import compat
-from .messages import CharcoalError, info
+from ..engine import compat
+from ..engine.messages import CharcoalError, info
 
 IMPORTERS = {
     ".obj": lambda path: bpy.ops.wm.obj_import(filepath=path),
@@ -127,7 +127,7 @@ def weld_and_smooth(objects, distance=1e-5) -> None:
         _smooth(obj)
 
 
-def _world_points(objects, limit=20000) -> list:
+def world_points(objects, limit=20000) -> list:
     """World-space vertex positions of the evaluated meshes (subsampled to about `limit`)."""
     import numpy as np
 
@@ -150,7 +150,7 @@ def frame_camera(scene, objects, ortho=False, margin=1.1, direction=(0.35, -1.0,
     """Place a camera at `direction` from `objects` (front right, a little above: Blender's
     front is -Y), looking at them so that their vertices just fill the frame."""
     bpy.context.view_layer.update()
-    corners = _world_points(objects)
+    corners = world_points(objects)
     low = Vector(tuple(min(c[i] for c in corners) for i in range(3)))
     high = Vector(tuple(max(c[i] for c in corners) for i in range(3)))
     centre, radius = (low + high) / 2, max((high - low).length / 2, 1e-6)

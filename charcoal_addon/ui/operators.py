@@ -3,14 +3,32 @@ supports undo, and reports what it did; all are found by F3 search (their bl_lab
 
 from __future__ import annotations
 
+import functools
+
 import bpy
 
-from ..node_groups import PRESETS
-from .messages import CharcoalError
+from ...node_groups import PRESETS
+from .. import api
+from . import styles
 
 PRESET_ITEMS = [("NONE", "Current Settings", "Keep the active material's settings (or the defaults)")] + [
     (name, name.replace("_", " ").title(), f"The {name.replace('_', ' ')} style") for name in PRESETS
 ]
+
+
+def reports_errors(execute):
+    """An operator's execute() that turns a CharcoalError into an ERROR report and CANCELLED
+    (Blender shows the message; nothing was modified: the API checks before it changes)."""
+
+    @functools.wraps(execute)
+    def wrapped(self, context):
+        try:
+            return execute(self, context)
+        except api.CharcoalError as error:
+            self.report({"ERROR"}, str(error))
+            return {"CANCELLED"}
+
+    return wrapped
 
 
 def _selected_meshes(context):
@@ -18,8 +36,6 @@ def _selected_meshes(context):
 
 
 def active_charcoal_material(context):
-    from . import api
-
     obj = context.active_object
     mat = obj.active_material if obj is not None else None
     return mat if api.is_charcoal(mat) else None
@@ -43,22 +59,17 @@ class CHARCOAL_OT_apply_material(bpy.types.Operator):
             return False
         return True
 
+    @reports_errors
     def execute(self, context):
-        from . import api
-
         meshes = _selected_meshes(context)
         current = active_charcoal_material(context)
         kwargs = {"preset": self.preset} if self.preset != "NONE" else (
             {"settings": api.settings_of(current)} if current else {})
-        try:
-            if self.shared:
-                name = current.name if current and self.preset == "NONE" else api.DEFAULT_NAME
-                materials = [api.apply(meshes, name=name, **kwargs)]
-            else:
-                materials = api.apply_each(meshes, **kwargs)
-        except CharcoalError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+        if self.shared:
+            name = current.name if current and self.preset == "NONE" else api.DEFAULT_NAME
+            materials = [api.apply(meshes, name=name, **kwargs)]
+        else:
+            materials = api.apply_each(meshes, **kwargs)
         self.report({"INFO"}, f"Charcoal on {len(meshes)} object(s), {len(materials)} material(s)")
         return {"FINISHED"}
 
@@ -81,19 +92,14 @@ class CHARCOAL_OT_apply_preset(_NeedsCharcoalMaterial, bpy.types.Operator):
 
     preset: bpy.props.EnumProperty(name="Style", items=PRESET_ITEMS[1:])
 
+    @reports_errors
     def execute(self, context):
         return _apply_style(self, context, self.preset)
 
 
 def _apply_style(operator, context, name):
-    from . import styles
-
     material = active_charcoal_material(context)
-    try:
-        styles.apply(material, name)
-    except CharcoalError as error:
-        operator.report({"ERROR"}, str(error))
-        return {"CANCELLED"}
+    styles.apply(material, name)
     operator.report({"INFO"}, f"{material.name}: style {name.replace('_', ' ')}")
     return {"FINISHED"}
 
@@ -107,6 +113,7 @@ class CHARCOAL_OT_style_load(_NeedsCharcoalMaterial, bpy.types.Operator):
 
     name: bpy.props.StringProperty(name="Style")
 
+    @reports_errors
     def execute(self, context):
         return _apply_style(self, context, self.name)
 
@@ -122,14 +129,9 @@ class CHARCOAL_OT_style_save(_NeedsCharcoalMaterial, bpy.types.Operator):
     def invoke(self, context, event):
         return context.window_manager.invoke_props_dialog(self)
 
+    @reports_errors
     def execute(self, context):
-        from . import api, styles
-
-        try:
-            path = styles.save(self.name.strip(), api.settings_of(active_charcoal_material(context)))
-        except CharcoalError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+        path = styles.save(self.name.strip(), api.settings_of(active_charcoal_material(context)))
         self.report({"INFO"}, f"Style {self.name!r} saved to {path}")
         return {"FINISHED"}
 
@@ -142,15 +144,9 @@ class CHARCOAL_OT_style_remove(bpy.types.Operator):
 
     name: bpy.props.StringProperty(name="Style")
 
+    @reports_errors
     def execute(self, context):
-        from . import styles
-
-        try:
-            removed = styles.remove(self.name)
-        except CharcoalError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
-        if removed:
+        if styles.remove(self.name):
             self.report({"INFO"}, f"Style {self.name!r} removed")
             return {"FINISHED"}
         self.report({"WARNING"}, f"No saved style {self.name!r}")
@@ -161,8 +157,6 @@ class CHARCOAL_MT_styles(bpy.types.Menu):
     bl_label = "Charcoal Styles"
 
     def draw(self, context):
-        from . import styles
-
         layout = self.layout
         for name in PRESETS:
             layout.operator("charcoal.apply_preset", text=name.replace("_", " ").title()).preset = name
@@ -200,20 +194,15 @@ class CHARCOAL_OT_paper(bpy.types.Operator):
             return False
         return True
 
+    @reports_errors
     def execute(self, context):
-        from . import api
-
-        try:
-            if self.action == "ADD":
-                settings = api.add_paper(context.scene)
-                self.report({"INFO"}, f"Paper on the frame (strength {settings.strength:g})")
-            elif api.remove_paper(context.scene):
-                self.report({"INFO"}, "Paper removed; compositor links restored")
-            else:
-                self.report({"INFO"}, "This scene has no paper")
-        except CharcoalError as error:
-            self.report({"ERROR"}, str(error))
-            return {"CANCELLED"}
+        if self.action == "ADD":
+            settings = api.add_paper(context.scene)
+            self.report({"INFO"}, f"Paper on the frame (strength {settings.strength:g})")
+        elif api.remove_paper(context.scene):
+            self.report({"INFO"}, "Paper removed; compositor links restored")
+        else:
+            self.report({"INFO"}, "This scene has no paper")
         return {"FINISHED"}
 
 

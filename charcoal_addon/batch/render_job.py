@@ -13,22 +13,27 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..node_groups import PRESETS, CharcoalSettings
-from ..node_groups.paper_compositor import PaperSettings
-from .messages import CharcoalError
+import bpy
+from mathutils import Vector
+
+from ...node_groups import PRESETS, CharcoalSettings
+from ...node_groups.paper_compositor import PaperSettings
+from .. import api
+from ..engine import compat, paper
+from ..engine.messages import CharcoalError
+from . import scene_setup
 from .options import paper_changes, setting_changes
 
 TURNTABLE = "Charcoal Turntable"
 
 
 def parse_resolution(text: str) -> tuple:
+    """'640x480' -> (640, 480), with render()'s bounds."""
     try:
         width, height = (int(part) for part in text.lower().split("x"))
     except ValueError:
         raise CharcoalError(f"resolution must look like 640x480, got {text!r}") from None
-    if not (16 <= width <= 16384 and 16 <= height <= 16384):
-        raise CharcoalError(f"resolution must be between 16 and 16384 pixels a side, got {text}")
-    return width, height
+    return api.check_resolution((width, height))
 
 
 def parse_frames(text: str) -> tuple:
@@ -124,10 +129,6 @@ class RenderJob:
 
 
 def _scene_and_objects(job: RenderJob):
-    import bpy
-
-    from . import scene_setup
-
     if job.blend is not None or job.current_file:
         if job.blend is not None:
             bpy.ops.wm.open_mainfile(filepath=str(Path(job.blend).expanduser().resolve()))
@@ -156,12 +157,7 @@ def _scene_and_objects(job: RenderJob):
 def add_turntable(scene, objects, frames: int):
     """Parent `objects` to an empty at their centre that turns once about Z over `frames`
     frames (linear, so the frame after the last one would equal the first)."""
-    import bpy
-    from mathutils import Vector
-
-    from .scene_setup import _world_points
-
-    points = _world_points(objects)  # imported meshes keep their origin at 0: use the geometry
+    points = scene_setup.world_points(objects)  # imported meshes keep their origin at 0: use the geometry
     centre = Vector(tuple((min(p[i] for p in points) + max(p[i] for p in points)) / 2 for i in range(3)))
     pivot = bpy.data.objects.new(TURNTABLE, None)
     scene.collection.objects.link(pivot)
@@ -183,20 +179,13 @@ def add_turntable(scene, objects, frames: int):
 
 
 def _make_linear(obj) -> None:
-    action = obj.animation_data.action
-    curves = getattr(action, "fcurves", None)
-    if curves is None:  # 5.x layered actions: the curves live in the action's channelbag
-        curves = [c for layer in action.layers for strip in layer.strips for bag in strip.channelbags
-                  for c in bag.fcurves]
-    for curve in curves:
+    for curve in compat.action_fcurves(obj.animation_data.action):
         for key in curve.keyframe_points:
             key.interpolation = "LINEAR"
 
 
 def run_render_job(job: RenderJob) -> Path:
     """Build or open the scene, apply the material, render; returns the (first) PNG written."""
-    from . import api, paper, scene_setup
-
     scene, objects, built = _scene_and_objects(job)
     if job.resolution is not None:
         scene.render.resolution_x, scene.render.resolution_y = job.resolution
@@ -228,8 +217,6 @@ def run_render_job(job: RenderJob) -> Path:
 
 
 def render_sequence(job: RenderJob, scene) -> Path:
-    from . import api
-
     if job.turntable:
         first, last = scene.frame_start, scene.frame_start + job.turntable - 1
     else:

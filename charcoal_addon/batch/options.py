@@ -5,7 +5,7 @@ A row with a `flag` becomes that option; a paper row's option value lands in `pa
 
 from __future__ import annotations
 
-from ..node_groups.settings_table import MATERIAL, PAPER
+from ...node_groups.settings_table import MATERIAL, PAPER
 
 PAPER_PREFIX = "paper_"
 

@@ -13,10 +13,10 @@ from pathlib import Path
 
 import bpy
 
-from ..textures import Bank, build_bank
+from ...textures import Bank, build_bank
 
 # The root package: "bl_ext.<repo>.charcoal" as an extension, "charcoal" as a plain module.
-ROOT_PACKAGE = __package__.rpartition(".")[0] or __package__
+ROOT_PACKAGE = __package__.rsplit(".", 2)[0]  # charcoal_addon.engine lies two levels below it
 
 _bank: Bank | None = None
 

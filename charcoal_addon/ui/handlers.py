@@ -4,8 +4,8 @@ from __future__ import annotations
 
 import bpy
 
-from ..node_groups.charcoal_material import IMAGE_NODE
-from . import images, material as charcoal_material
+from ...node_groups.charcoal_material import IMAGE_NODE
+from ..engine import images, material as charcoal_material
 
 
 @bpy.app.handlers.persistent
@@ -15,7 +15,7 @@ def repair_images(*_):
     for mat in bpy.data.materials:
         if mat.library is not None or not charcoal_material.is_charcoal(mat) or mat.node_tree is None:
             continue
-        settings = charcoal_material.settings_of(mat)
+        settings = charcoal_material.read_settings(mat)
         node = mat.node_tree.nodes.get(IMAGE_NODE)
         if node is None:
             continue

@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import bpy
 
-from ..node_groups.charcoal_material import CURVE_NODE
-from ..node_groups.settings_table import MATERIAL
-from . import api
+from ...node_groups.charcoal_material import CURVE_NODE
+from ...node_groups.settings_table import MATERIAL
+from .. import api
 from .operators import active_charcoal_material
 from .properties import PAPER_FIELDS
 

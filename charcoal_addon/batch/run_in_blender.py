@@ -1,11 +1,11 @@
-"""Run `charcoal` inside Blender: blender -b scene.blend --python charcoal_addon/run_in_blender.py -- ARGS
+"""Run `charcoal` inside Blender: blender -b scene.blend --python charcoal_addon/batch/run_in_blender.py -- ARGS
 
 ARGS are those of the `charcoal` command (render, textures, ...). With a .blend opened by
 Blender and no mesh or --blend given, `render` draws that open file (--current-file).
 Works from a source checkout, an installed extension, or with the bpy module:
 
-    blender -b shot.blend --python charcoal_addon/run_in_blender.py -- render --preset smudged -o out.png
-    python charcoal_addon/run_in_blender.py -- render --turntable 24 -o turn.png
+    blender -b shot.blend --python charcoal_addon/batch/run_in_blender.py -- render --preset smudged -o out.png
+    python charcoal_addon/batch/run_in_blender.py -- render --turntable 24 -o turn.png
 """
 
 import importlib.util
@@ -15,9 +15,9 @@ from pathlib import Path
 
 def _import_charcoal():
     """The charcoal package this file belongs to, importable without pip (Blender's Python)."""
-    root = Path(__file__).resolve().parent.parent
+    root = Path(__file__).resolve().parents[2]  # charcoal_addon/batch/ -> the package root
     if __package__:  # imported as part of the package already
-        return sys.modules[__package__.rpartition(".")[0]]
+        return sys.modules[__package__.rsplit(".", 2)[0]]
     name = "charcoal"
     if name in sys.modules:
         return sys.modules[name]
@@ -33,7 +33,7 @@ def main(argv) -> int:
     _import_charcoal()
     import bpy
 
-    from charcoal.charcoal_addon import cli
+    from charcoal.charcoal_addon.batch import cli
 
     if args[:1] == ["render"] and bpy.data.filepath:
         rest = args[1:]

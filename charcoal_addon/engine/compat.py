@@ -125,3 +125,17 @@ def compositor_output(tree):
             if node.bl_idname == kind and "Image" in node.inputs and getattr(node, "is_active_output", True):
                 return node
     return None
+
+
+def action_fcurves(action) -> list:
+    """Every F-curve of an action: 4.x holds them on the action, 5.x's layered actions in
+    their channelbags."""
+    curves = getattr(action, "fcurves", None)
+    if curves is not None:
+        return list(curves)
+    return [c for layer in action.layers for strip in layer.strips for bag in strip.channelbags for c in bag.fcurves]
+
+
+def has_viewport_compositor(shading) -> bool:
+    """Whether a 3D view's shading has the viewport compositor switch (its name varies)."""
+    return hasattr(shading, "use_compositor")

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import bpy
 
-from ..node_groups.spec import GROUP_INPUT, GROUP_OUTPUT, GraphSpec, Ref, layout, signature
+from ...node_groups.spec import GROUP_INPUT, GROUP_OUTPUT, GraphSpec, Ref, layout, signature
 from . import compat
 from .messages import CharcoalError
 

@@ -14,9 +14,9 @@ from pathlib import Path
 
 import bpy
 
-from ..node_groups import PRESETS, CharcoalSettings
-from .messages import CharcoalError
-from .texture_cache import ROOT_PACKAGE
+from ...node_groups import PRESETS, CharcoalSettings
+from .. import api
+from ..engine.texture_cache import ROOT_PACKAGE
 
 PLACEMENT = ("grain_space", "uv_map", "object_plane", "object_scale", "light", "sun")
 NAME = re.compile(r"^[\w][\w \-]{0,62}$")
@@ -39,7 +39,7 @@ def user_styles() -> list:
 
 def save(name: str, settings: CharcoalSettings) -> Path:
     if not NAME.match(name or "") or name in PRESETS:
-        raise CharcoalError(f"style name must be 1-63 letters, digits, spaces, - or _ and not a built-in; got {name!r}")
+        raise api.CharcoalError(f"style name must be 1-63 letters, digits, spaces, - or _ and not a built-in; got {name!r}")
     path = folder() / f"{name}.json"
     path.write_text(json.dumps(look(settings), indent=2, sort_keys=True))
     return path
@@ -47,7 +47,7 @@ def save(name: str, settings: CharcoalSettings) -> Path:
 
 def _checked(name: str) -> str:
     if not NAME.match(name or ""):
-        raise CharcoalError(f"style name must be 1-63 letters, digits, spaces, - or _; got {name!r}")
+        raise api.CharcoalError(f"style name must be 1-63 letters, digits, spaces, - or _; got {name!r}")
     return name
 
 
@@ -60,7 +60,7 @@ def load(name: str) -> dict:
         data = json.loads(path.read_text())
         CharcoalSettings.from_dict(data)  # validate before anything changes
     except (OSError, ValueError, TypeError) as error:
-        raise CharcoalError(f"style {name!r} cannot be read: {error}") from None
+        raise api.CharcoalError(f"style {name!r} cannot be read: {error}") from None
     return data
 
 
@@ -73,8 +73,6 @@ def remove(name: str) -> bool:
 
 
 def apply(material, name: str) -> CharcoalSettings:
-    from . import api
-
     changes = load(name)
     if "curve" in changes:
         changes["curve"] = tuple(tuple(p) for p in changes["curve"])

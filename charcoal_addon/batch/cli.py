@@ -7,11 +7,17 @@ traceback. Commands that need Blender import bpy only when they run.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import io
 import os
 import sys
+import tempfile
 from pathlib import Path
 
-from ..node_groups import PRESETS
+from ...node_groups import PRESETS
+from ...textures import build_bank
+from ...textures.bank import default_specs
+from ...textures.contact_sheet import contact_sheet
 from .options import add_paper_options, add_setting_options
 
 EXIT_USAGE = 2
@@ -35,23 +41,11 @@ def _float(text: str) -> float:
 
 
 def _write_bank(out: Path, args) -> "object":
-    from ..textures import CETSpec, Gamma, PaperSpec, build_bank
-    from ..textures.bank import DEFAULT_COARSENESS, DEFAULT_DENSITIES, DEFAULT_GAMMAS
-
     if not 32 <= args.size <= 4096:
         raise CommandError(f"--size must be 32 to 4096 texels (the coarsest paper needs 32), got {args.size}")
     try:
-        gammas = args.gamma or list(DEFAULT_GAMMAS)
-        densities = args.density or list(DEFAULT_DENSITIES)
         # Specs validate their parameters when made, so a bad one stops before any write.
-        specs = [
-            CETSpec(Gamma(g), d, width=args.size, height=args.size, seed=args.seed)
-            for g in gammas
-            for d in densities
-        ] + [
-            PaperSpec(coarseness=c, width=args.size, height=args.size, seed=args.seed + i)
-            for i, c in enumerate(DEFAULT_COARSENESS)
-        ]
+        specs = default_specs(args.size, seed=args.seed, gammas=args.gamma, densities=args.density)
         return build_bank(out, specs)
     except ValueError as error:
         raise CommandError(str(error)) from None
@@ -66,15 +60,13 @@ def _cmd_textures(args) -> int:
         f"({len(bank.generated)} generated, {len(bank.reused)} reused); manifest bank.json"
     )
     if args.contact_sheet:
-        from ..textures.contact_sheet import contact_sheet
-
         sheet = contact_sheet(bank, Path(args.out) / "contact_sheet.png")
         print(f"charcoal: contact sheet {sheet}")
     return 0
 
 
 def _cmd_render(args) -> int:
-    from .render_job import RenderJob, run_render_job
+    from .render_job import RenderJob, run_render_job  # imports bpy: lazy, so `charcoal textures` runs without it
 
     job = RenderJob.from_args(args)  # validates everything before Blender starts
     out = run_render_job(job)
@@ -84,13 +76,10 @@ def _cmd_render(args) -> int:
 
 def _cmd_build(args) -> int:
     """The extension zip, built and validated by Blender's own tooling (bl_pkg, inside bpy)."""
-    import contextlib
-    import io
-
-    import bpy  # noqa: F401 (makes bl_pkg importable)
+    import bpy  # noqa: F401 (makes bl_pkg importable; lazy, like every bpy import here)
     import bl_pkg
 
-    root = Path(__file__).resolve().parent.parent
+    root = Path(__file__).resolve().parents[2]  # the extension root: charcoal_addon/batch/..
     out = Path(args.out).resolve()
     out.mkdir(parents=True, exist_ok=True)
     log = io.StringIO()
@@ -127,16 +116,8 @@ def _cmd_gallery(args) -> int:
                            resolution=(400, 320), samples=args.samples, light="sun") for style in GALLERY_STYLES]
     for i, job in enumerate(jobs, 1):
         print(f"charcoal: gallery {i} of {len(jobs)}: {run_render_job(job).name}", flush=True)
-    from ..textures import CETSpec, Gamma, PaperSpec, build_bank
-    from ..textures.bank import DEFAULT_COARSENESS, DEFAULT_DENSITIES, DEFAULT_GAMMAS
-    from ..textures.contact_sheet import contact_sheet
-
-    specs = [CETSpec(Gamma(g), d, 256, 256) for g in DEFAULT_GAMMAS for d in DEFAULT_DENSITIES]
-    specs += [PaperSpec(coarseness=c, width=256, height=256, seed=i) for i, c in enumerate(DEFAULT_COARSENESS)]
-    import tempfile
-
     with tempfile.TemporaryDirectory() as folder:
-        sheet = contact_sheet(build_bank(folder, specs), out / "contact_sheet.png")
+        sheet = contact_sheet(build_bank(folder, default_specs(256)), out / "contact_sheet.png")
     print(f"charcoal: gallery: {len(jobs) + 1} pictures in {out} (contact sheet {sheet.name})")
     return 0
 
@@ -224,7 +205,7 @@ def main(argv=None) -> int:
         if error.name not in ("bpy", "bl_pkg", "mathutils"):
             raise
         print("charcoal: error: this command needs Blender: pip install bpy, or run it inside Blender "
-              "(charcoal_addon/run_in_blender.py)", file=sys.stderr)
+              "(charcoal_addon/batch/run_in_blender.py)", file=sys.stderr)
         return EXIT_USAGE
     except KeyboardInterrupt:
         print("charcoal: interrupted", file=sys.stderr)

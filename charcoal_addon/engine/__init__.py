@@ -1,0 +1,3 @@
+"""The engine: builds and changes materials, the paper, textures in Blender. Imports only
+itself, `node_groups` and `textures` (never `api`, `ui` or `batch`).
+"""
