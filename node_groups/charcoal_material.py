@@ -17,13 +17,12 @@ from __future__ import annotations
 from .charcoal_shader import ENHANCE, SMUDGE
 from .graph import Graph
 from .settings import CharcoalSettings
-from .settings_table import ENHANCE_NODE, SMUDGE_NODE
+from .settings_table import ENHANCE_NODE, MAPPING_NODE, SMUDGE_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
 CURVE_NODE = "Operator Curve"
 IMAGE_NODE = "Grain Texture"
-MAPPING_NODE = "Grain Mapping"
 SUN_NODE = "Sun Direction"
 OUTPUT_NODE = "Material Output"
 

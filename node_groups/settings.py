@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import asdict, fields, replace
 
 from ..textures import CETSpec, Gamma, Operator, PiecewiseLinear, Step, operator_from_dict
-from .settings_table import ENHANCE_NODE, MATERIAL, table_fields
+from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, table_fields
 from .settings_table import GRAIN_SPACES, LIGHTS, OPERATORS, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
@@ -103,10 +103,10 @@ class CharcoalSettings:
         values[(ENHANCE_NODE, "Texture Width")] = float(spec.width)
         values[(ENHANCE_NODE, "Texture Height")] = float(spec.height)
         if self.grain_space == "object":
-            values[("Grain Mapping", "Rotation")] = self.object_plane
-            values[("Grain Mapping", "Scale")] = self.object_scale
+            values[(MAPPING_NODE, "Rotation")] = self.object_plane
+            values[(MAPPING_NODE, "Scale")] = self.object_scale
         elif self.grain_space == "uv":
-            values[("Grain Mapping", "Scale")] = (self.uv_scale, self.uv_scale, 1.0)
+            values[(MAPPING_NODE, "Scale")] = (self.uv_scale, self.uv_scale, 1.0)
         return values
 
 

@@ -19,8 +19,11 @@ LIGHTS = ("headlight", "sun", "scene")
 GRAIN_SPACES = ("object", "uv", "screen")
 STAGES = ("final", "shade", "enhanced", "grain")
 
+# The nodes the rows drive: the material's group nodes and its grain mapping, the compositor's
+# paper group node.
 ENHANCE_NODE = "Charcoal Enhance"
 SMUDGE_NODE = "Charcoal Smudge"
+MAPPING_NODE = "Grain Mapping"
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians

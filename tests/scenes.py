@@ -130,5 +130,6 @@ def ours(bpy):
     return classes, handlers, hasattr(bpy.types.Material, "charcoal")
 
 
-__all__ = ["ROOT", "run_cli", "ours", "image_array", "link_material", "sphere_scene", "sphere_normal_dot_view", "render", "sun_rotation_towards",
+__all__ = ["ROOT", "run_cli", "ours",
+           "image_array", "link_material", "sphere_scene", "sphere_normal_dot_view", "render", "sun_rotation_towards",
            "high_frequency_energy", "rank_correlation", "block_means", "math"]

@@ -123,7 +123,8 @@ def test_no_function_level_imports_of_our_own_modules():
     exceptions: the CLI imports render_job (which imports bpy) when a command needs Blender,
     so `charcoal textures` runs without it; the package's register() imports the add-on."""
     known = modules()
-    allowed = {("charcoal_addon", "charcoal_addon.addon"), ("charcoal_addon.batch.cli", "charcoal_addon.batch.render_job")}
+    allowed = {("charcoal_addon", "charcoal_addon.addon"),
+               ("charcoal_addon.batch.cli", "charcoal_addon.batch.render_job")}
     lazy = []
     for name, path in known.items():
         for fn in ast.walk(ast.parse(path.read_text())):

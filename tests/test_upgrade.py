@@ -17,12 +17,19 @@ FIXTURE = Path(__file__).resolve().parent / "data" / "v0_1_material.blend"
 def test_v0_1_file_opens_reads_back_and_renders(bpy_module, tmp_path):
     bpy = bpy_module
     from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import material as charcoal_material
     from charcoal.charcoal_addon.ui import handlers
+    from charcoal.node_groups.charcoal_shader import ENHANCE_VERSION
 
     bpy.ops.wm.open_mainfile(filepath=str(FIXTURE))
-    handlers.repair_images()  # what the add-on's load handler does after a file loads
     material = bpy.data.materials["Charcoal"]
+    before = api.settings_of(material)  # read as saved, before any upgrade
+    assert charcoal_material.needs_upgrade(material)
+    handlers.after_load()  # what the add-on's load handler does after a file loads
+    assert not charcoal_material.needs_upgrade(material)
+    assert bpy.data.node_groups["Charcoal Enhance"]["charcoal_version"] == ENHANCE_VERSION
     settings = api.settings_of(material)
+    assert settings == before
     # The file was made with preset "smudged", gamma=3.0, stroke_angle=30.0.
     assert (settings.gamma, settings.stroke_angle, settings.density, settings.smudge) == (3.0, 30.0, 1.2, 1.0)
     assert settings.texture_operator == {"kind": "gamma", "gamma": 3.0}

@@ -115,7 +115,7 @@ def import_mesh(path: str) -> list:
 
 def weld_and_smooth(objects, distance=1e-5) -> None:
     """Merge split vertices and smooth the shading, so normals do not break at mesh seams
-    (a seam breaks N.L, and with it the grain: LOOK.md note 4)."""
+    (split vertices break the normals at a seam, so N.L and with it the grain break there)."""
     import bmesh
 
     for obj in objects:

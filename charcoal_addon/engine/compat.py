@@ -18,6 +18,12 @@ VERSION = bpy.app.version[:2]
 MATERIAL_NEEDS_USE_NODES = ((4, 0), True), ((5, 0), False)
 
 
+# The bpy *module* of 4.2 crashes (segfault) as the interpreter exits once any property with
+# get/set functions has been registered (Material.charcoal's fields), even after unregistering;
+# Blender itself and 5.x do not. Measured with bpy 4.2.23 and 5.3.0.
+EXIT_CRASHES_AFTER_PROPERTY_CALLBACKS = ((4, 0), True), ((5, 0), False)
+
+
 def pick(table):
     """The value of `table` ((min_version, value), ...) for the running Blender."""
     chosen = None

@@ -62,7 +62,8 @@ def frame_sized(tile_image, width: int, height: int, name: str):
             bpy.data.images.remove(image)
         # 8 bits are plenty for a relief, and pack as PNG (a float image packs as raw EXR).
         image = bpy.data.images.new(name, width, height, alpha=True, float_buffer=False)
-        image.colorspace_settings.name = "Non-Color"  # before the pixels: see BLENDER_API.md
+        # Before the pixels: on a generated image a later change regenerates it, losing them.
+        image.colorspace_settings.name = "Non-Color"
     image.pixels.foreach_set(pixels.ravel())
     image.update()
     image.pack()  # generated pixels are not saved otherwise: a worker without the add-on needs them

@@ -35,6 +35,22 @@ def stored(material) -> dict:
     return json.loads(material[SETTINGS_KEY])
 
 
+def needs_upgrade(material) -> bool:
+    """True for a material saved by v0.1: its record also holds the animatable settings and the
+    curve, which now live only in their own homes."""
+    data = stored(material)
+    return "curve" in data or any(r.name in data for r in animated(MATERIAL))
+
+
+def upgrade(material, scene) -> bool:
+    """Rewrite a v0.1 material into one home per setting (and its groups into this version's);
+    True if it was one. Its settings read back unchanged."""
+    if material.library is not None or not is_charcoal(material) or not needs_upgrade(material):
+        return False
+    set_settings(material, read_settings(material), scene)
+    return True
+
+
 def _live(material, row, stored_values):
     """An animatable setting from its home, the custom property (keys, drivers and the panel
     change it there); a file of v0.1, whose record held every setting, falls back to that."""

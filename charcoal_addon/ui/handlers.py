@@ -1,4 +1,5 @@
-"""The persistent load handler: repairs charcoal textures whose image lost its data."""
+"""The persistent load handler: upgrades materials of older versions and repairs charcoal
+textures whose image lost its data."""
 
 from __future__ import annotations
 
@@ -9,12 +10,14 @@ from ..engine import images, material as charcoal_material
 
 
 @bpy.app.handlers.persistent
-def repair_images(*_):
-    """After a file loads: give every charcoal material whose CET image is missing (not packed
-    and its file gone) a regenerated one."""
+def after_load(*_):
+    """After a file loads: upgrade every charcoal material saved by an older version, and give
+    every one whose CET image is missing (not packed and its file gone) a regenerated one."""
     for mat in bpy.data.materials:
         if mat.library is not None or not charcoal_material.is_charcoal(mat) or mat.node_tree is None:
             continue
+        if charcoal_material.upgrade(mat, bpy.context.scene):
+            continue  # rebuilt: its texture is loaded (or regenerated) already
         settings = charcoal_material.read_settings(mat)
         node = mat.node_tree.nodes.get(IMAGE_NODE)
         if node is None:
@@ -25,10 +28,10 @@ def repair_images(*_):
 
 
 def register():
-    if repair_images not in bpy.app.handlers.load_post:
-        bpy.app.handlers.load_post.append(repair_images)
+    if after_load not in bpy.app.handlers.load_post:
+        bpy.app.handlers.load_post.append(after_load)
 
 
 def unregister():
-    while repair_images in bpy.app.handlers.load_post:
-        bpy.app.handlers.load_post.remove(repair_images)
+    while after_load in bpy.app.handlers.load_post:
+        bpy.app.handlers.load_post.remove(after_load)

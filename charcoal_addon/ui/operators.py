@@ -31,6 +31,18 @@ def reports_errors(execute):
     return wrapped
 
 
+class _Polled:
+    """poll() from one question, `unavailable(context)`: the reason the operator cannot run
+    now ("" when it can), shown as the greyed-out button's tooltip."""
+
+    @classmethod
+    def poll(cls, context):
+        reason = cls.unavailable(context)
+        if reason:
+            cls.poll_message_set(reason)
+        return not reason
+
+
 def _selected_meshes(context):
     return [o for o in context.selected_objects if o.type == "MESH"]
 
@@ -41,7 +53,7 @@ def active_charcoal_material(context):
     return mat if api.is_charcoal(mat) else None
 
 
-class CHARCOAL_OT_apply_material(bpy.types.Operator):
+class CHARCOAL_OT_apply_material(_Polled, bpy.types.Operator):
     """Give the selected meshes a Charcoal material"""
 
     bl_idname = "charcoal.apply_material"
@@ -53,11 +65,8 @@ class CHARCOAL_OT_apply_material(bpy.types.Operator):
                                    description="One material for all (off: one each, for different styles)")
 
     @classmethod
-    def poll(cls, context):
-        if not _selected_meshes(context):
-            cls.poll_message_set("Select one or more mesh objects")
-            return False
-        return True
+    def unavailable(cls, context):
+        return "" if _selected_meshes(context) else "Select one or more mesh objects"
 
     @reports_errors
     def execute(self, context):
@@ -74,13 +83,10 @@ class CHARCOAL_OT_apply_material(bpy.types.Operator):
         return {"FINISHED"}
 
 
-class _NeedsCharcoalMaterial:
+class _NeedsCharcoalMaterial(_Polled):
     @classmethod
-    def poll(cls, context):
-        if active_charcoal_material(context) is None:
-            cls.poll_message_set("The active object has no Charcoal material")
-            return False
-        return True
+    def unavailable(cls, context):
+        return "" if active_charcoal_material(context) is not None else "The active object has no Charcoal material"
 
 
 class CHARCOAL_OT_apply_preset(_NeedsCharcoalMaterial, bpy.types.Operator):
@@ -177,7 +183,7 @@ def menu_entry(self, context):
     self.layout.operator("charcoal.paper", text="Add Charcoal Paper").action = "ADD"
 
 
-class CHARCOAL_OT_paper(bpy.types.Operator):
+class CHARCOAL_OT_paper(_Polled, bpy.types.Operator):
     """Put the paper on the frame, or take it off (compositor)"""
 
     bl_idname = "charcoal.paper"
@@ -188,11 +194,8 @@ class CHARCOAL_OT_paper(bpy.types.Operator):
                                           ("REMOVE", "Remove", "Take the paper off")])
 
     @classmethod
-    def poll(cls, context):
-        if context.scene is None:
-            cls.poll_message_set("No scene")
-            return False
-        return True
+    def unavailable(cls, context):
+        return "" if context.scene is not None else "No scene"
 
     @reports_errors
     def execute(self, context):
@@ -206,16 +209,12 @@ class CHARCOAL_OT_paper(bpy.types.Operator):
         return {"FINISHED"}
 
 
-class _ViewportRender:
+class _ViewportRender(_Polled):
     @classmethod
-    def poll(cls, context):
+    def unavailable(cls, context):
         if context.area is None or context.area.type != "VIEW_3D":
-            cls.poll_message_set("Run it from a 3D viewport")
-            return False
-        if context.scene.camera is None:
-            cls.poll_message_set("The scene needs a camera")
-            return False
-        return True
+            return "Run it from a 3D viewport"
+        return "" if context.scene.camera is not None else "The scene needs a camera"
 
 
 class CHARCOAL_OT_preview(_ViewportRender, bpy.types.Operator):

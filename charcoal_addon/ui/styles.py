@@ -39,7 +39,8 @@ def user_styles() -> list:
 
 def save(name: str, settings: CharcoalSettings) -> Path:
     if not NAME.match(name or "") or name in PRESETS:
-        raise api.CharcoalError(f"style name must be 1-63 letters, digits, spaces, - or _ and not a built-in; got {name!r}")
+        raise api.CharcoalError(f"style name must be 1-63 letters, digits, spaces, - or _ and not a built-in; "
+                                f"got {name!r}")
     path = folder() / f"{name}.json"
     path.write_text(json.dumps(look(settings), indent=2, sort_keys=True))
     return path
