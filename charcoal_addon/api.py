@@ -107,7 +107,8 @@ def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> 
         # A shared material has one plane: the first object's (apply_each() for one each).
         bpy.context.view_layer.update()  # scripts may have moved things since the last update
         plane, scale = object_grain_plane(scene, meshes[0])
-        settings = settings.updated(object_plane=plane, object_scale=scale)
+        zoom = pixels_per_unit(scene, meshes[0].matrix_world.translation)
+        settings = settings.updated(object_plane=plane, object_scale=scale, zoom_reference=zoom)
     return settings
 
 

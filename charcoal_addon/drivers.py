@@ -70,3 +70,16 @@ def drive_from_properties(material, driven) -> None:
                [("v", "MATERIAL", material, f'["charcoal_{prop}"]')])
 
 
+
+
+def drive_camera_focal(focal_node, type_node, scene) -> None:
+    """Combine XYZ nodes := (frame pixels, lens / sensor, 1 / ortho scale) and the camera type
+    (0 perspective, 1 orthographic) of the scene's camera, so strokes can keep their width on
+    screen as the camera zooms. AUTO sensor fit: the sensor spans the frame's larger side."""
+    frame = [("x", "SCENE", scene, "render.resolution_x"), ("y", "SCENE", scene, "render.resolution_y"),
+             ("p", "SCENE", scene, "render.resolution_percentage")]
+    _drive(focal_node.inputs["X"], -1, "max(x, y) * p / 100", frame)
+    _drive(focal_node.inputs["Y"], -1, "l / s", [("l", "SCENE", scene, "camera.data.lens"),
+                                                  ("s", "SCENE", scene, "camera.data.sensor_width")])
+    _drive(focal_node.inputs["Z"], -1, "1 / o", [("o", "SCENE", scene, "camera.data.ortho_scale")])
+    _drive(type_node.inputs["X"], -1, "t", [("t", "SCENE", scene, "camera.data.type")])

@@ -28,6 +28,8 @@ def load_texture(spec):
         image.filepath = str(path)
         image.reload()
     image.colorspace_settings.name = "Non-Color"
+    if getattr(spec, "channels", 1) == 4:
+        image.alpha_mode = "CHANNEL_PACKED"  # four independent fields: alpha must not scale colour
     image["charcoal_texture"] = spec.name
     image.pack()  # the PNG's own bytes: a saved .blend carries its textures (render farms)
     return image

@@ -12,7 +12,9 @@ import json
 import bpy
 
 from ..node_groups import CharcoalSettings, enhance_spec, material_spec, smudge_spec
-from ..node_groups.charcoal_material import CURVE_NODE, IMAGE_NODE, MAPPING_NODE, SUN_NODE
+from ..node_groups.charcoal_material import (CAMERA_FOCAL_NODE, CAMERA_TYPE_NODE, CURVE_NODE, IMAGE_NODE,
+                                            MAPPING_NODE, STROKE_IMAGE_NODES, SUN_NODE)
+from ..node_groups.charcoal_strokes import strokes_spec
 from . import compat, drivers, images, properties
 from .messages import CharcoalError
 from .node_builder import ensure_group, ensure_tree
@@ -22,7 +24,7 @@ SETTINGS_KEY = "charcoal_settings"
 
 def ensure_groups() -> bool:
     """Build the shared groups; True if one had to be (re)built."""
-    return any([ensure_group(enhance_spec())[1], ensure_group(smudge_spec())[1]])
+    return any([ensure_group(spec())[1] for spec in (enhance_spec, smudge_spec, strokes_spec)])
 
 
 def is_charcoal(material) -> bool:
@@ -111,8 +113,11 @@ def configure(material, settings: CharcoalSettings, scene) -> bool:
         _set_value(nodes[node_name].inputs[socket_name], value)
     set_curve(nodes[CURVE_NODE], settings.curve)
     image = images.load_texture(settings.texture_spec())
-    if nodes[IMAGE_NODE].image != image:
-        nodes[IMAGE_NODE].image = image
+    for name in (IMAGE_NODE, *STROKE_IMAGE_NODES):
+        if name in nodes and nodes[name].image != image:
+            nodes[name].image = image
+    if CAMERA_FOCAL_NODE in nodes:
+        drivers.drive_camera_focal(nodes[CAMERA_FOCAL_NODE], nodes[CAMERA_TYPE_NODE], scene)
     if "Grain UV" in nodes and nodes["Grain UV"].uv_map != settings.uv_map:
         nodes["Grain UV"].uv_map = settings.uv_map
     if SUN_NODE in nodes:

@@ -15,6 +15,7 @@ the interpolated normal (the paper's Phong-shaded model without Gouraud banding)
 from __future__ import annotations
 
 from .charcoal_shader import ENHANCE, SMUDGE
+from .charcoal_strokes import STROKES
 from .graph import Graph
 from .settings import CharcoalSettings
 from .spec import GraphSpec, Ref
@@ -22,27 +23,68 @@ from .spec import GraphSpec, Ref
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
 CURVE_NODE = "Operator Curve"
 IMAGE_NODE = "Grain Texture"
+STROKE_IMAGE_NODES = ("Strokes Near", "Strokes Far")
 MAPPING_NODE = "Grain Mapping"
 SUN_NODE = "Sun Direction"
+KEY_NODE = "Key Direction"
+REFLECTED_NODE = "Reflected Light"
+CAMERA_FOCAL_NODE = "Camera Focal"
+CAMERA_TYPE_NODE = "Camera Type"
+ZOOM_NODE = "Zoom Octave"
+NOISE_NODE = "Stroke Regions"
 ENHANCE_NODE = "Charcoal Enhance"
+STROKES_NODE = "Charcoal Strokes"
 SMUDGE_NODE = "Charcoal Smudge"
 OUTPUT_NODE = "Material Output"
+# The smoothed shading normal a Geometry Nodes modifier writes (object space), if any.
+SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
+# Float AOVs (view-layer passes) the material writes, for compositing.
+AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone", "charcoal_chalk")
 
 
-def _light_stage(g: Graph, light: str, geometry):
+def _shading_normal(g: Graph, geometry):
+    """The smoothed normal where a simplify modifier wrote one, else the surface normal."""
+    stored = g.add("ShaderNodeAttribute", "Smoothed Normal", {"attribute_type": "GEOMETRY",
+                                                              "attribute_name": SMOOTH_NORMAL_ATTRIBUTE})["Vector"]
+    world = g.add("ShaderNodeVectorTransform", "Smoothed Normal World",
+                  {"vector_type": "NORMAL", "convert_from": "OBJECT", "convert_to": "WORLD"}, Vector=stored)["Vector"]
+    unit = g.add("ShaderNodeVectorMath", "Smoothed Normal Unit", {"operation": "NORMALIZE"}, Vector=world)["Vector"]
+    length = g.add("ShaderNodeVectorMath", "Smoothed Normal Length", {"operation": "LENGTH"}, Vector=stored)["Value"]
+    has = g.math("GREATER_THAN", length, 0.5, name="Has Smoothed Normal")
+    return g.add("ShaderNodeMix", "Shading Normal", {"data_type": "VECTOR", "factor_mode": "UNIFORM",
+                                                     "clamp_factor": True},
+                 Factor_Float=has, A_Vector=geometry["Normal"], B_Vector=unit)["Result_Vector"]
+
+
+def _light_stage(g: Graph, light: str, geometry, normal):
     if light == "headlight":
         return g.add("ShaderNodeVectorMath", "Headlight N.L", {"operation": "DOT_PRODUCT"},
-                     Vector=geometry["Normal"], Vector_001=geometry["Incoming"])["Value"]
+                     Vector=normal, Vector_001=geometry["Incoming"])["Value"]
+    if light == "key":
+        # A drawing's key light: fixed to the view, from the upper left and in front, so the
+        # lit side's rim stays light and form shadows fall on the lower right.
+        key = g.add("ShaderNodeVectorTransform", KEY_NODE, {"vector_type": "VECTOR", "convert_from": "CAMERA",
+                                                            "convert_to": "WORLD"}, "Key Light (view space)",
+                    Vector=(-0.45, 0.5, -0.74))
+        return g.add("ShaderNodeVectorMath", "Key N.L", {"operation": "DOT_PRODUCT"},
+                     Vector=normal, Vector_001=key["Vector"])["Value"]
     if light == "sun":
         sun = g.add("ShaderNodeCombineXYZ", SUN_NODE, label="Sun Direction (driven)", X=0.0, Y=0.0, Z=1.0)
         return g.add("ShaderNodeVectorMath", "Sun N.L", {"operation": "DOT_PRODUCT"},
-                     Vector=geometry["Normal"], Vector_001=sun["Vector"])["Value"]
-    diffuse = g.add("ShaderNodeBsdfDiffuse", "White Diffuse", Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0)
+                     Vector=normal, Vector_001=sun["Vector"])["Value"]
+    diffuse = g.add("ShaderNodeBsdfDiffuse", "White Diffuse", Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0,
+                    Normal=normal)
     # Shader to RGB gives radiance: a white Lambertian surface under irradiance E reflects
     # E N.L / pi, so times pi a Sun of strength 1 gives exactly N.L. (The colour becomes a
     # float by luminance: white light on white.)
     light = g.add("ShaderNodeShaderToRGB", "Scene Light", Shader=diffuse["BSDF"])["Color"]
     return g.math("MULTIPLY", light, 3.14159265, name="Radiance To Shade", label="x pi")
+
+
+def _reflected(g: Graph, shade):
+    """max(N.L, -r N.L): the far side of the shadow lifted by r (the socket holds -r)."""
+    back = g.math("MULTIPLY", shade, 0.0, name=REFLECTED_NODE, label="Reflected (-r)")
+    return g.math("MAXIMUM", shade, back, name="Shade With Reflection")
 
 
 def _grain_position(g: Graph, space: str):
@@ -55,22 +97,84 @@ def _grain_position(g: Graph, space: str):
                  Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
 
+def _zoom_octave(g: Graph):
+    """(octave scale, blend): log2 of how much smaller the surface is on screen now than when the
+    grain was laid, split into a whole octave (the texture scale) and the blend to the next.
+
+    Pixels per world unit now = frame pixels x (lens / sensor / depth) for a perspective camera,
+    frame pixels / ortho scale for an orthographic one (both driven from the scene's camera).
+    """
+    view = g.add("ShaderNodeTexCoord", "Camera Coordinate")["Camera"]
+    depth = g.math("ABSOLUTE", g.add("ShaderNodeSeparateXYZ", "View Position", Vector=view)["Z"], name="View Depth")
+    camera = g.add("ShaderNodeSeparateXYZ", "Camera Focal Parts", Vector=g.add(
+        "ShaderNodeCombineXYZ", CAMERA_FOCAL_NODE, label="Frame px, lens/sensor, 1/ortho (driven)",
+        X=1000.0, Y=1.44, Z=0.1)["Vector"])
+    ortho = g.add("ShaderNodeCombineXYZ", CAMERA_TYPE_NODE, label="Camera type (driven)", X=0.0, Y=0.0, Z=0.0)
+    is_ortho = g.add("ShaderNodeSeparateXYZ", "Camera Type Parts", Vector=ortho["Vector"])["X"]
+    perspective = g.math("DIVIDE", camera["Y"], g.math("MAXIMUM", depth, 1e-6, name="Safe Depth"),
+                         name="Perspective Per Unit")
+    per_unit = g.mix(is_ortho, perspective, camera["Z"], name="Per Unit")
+    pixels = g.math("MULTIPLY", camera["X"], per_unit, name="Pixels Per Unit Now")
+    octave = g.math("LOGARITHM", g.math("DIVIDE", 100.0, pixels, name=ZOOM_NODE, label="Pixels per unit when laid / now"),
+                    2.0, name="Octave")
+    whole = g.math("FLOOR", octave, name="Whole Octave")
+    blend = g.math("SUBTRACT", octave, whole, name="Octave Blend")
+    scale = g.math("POWER", 2.0, g.math("MULTIPLY", whole, -1.0, name="Minus Octave"), name="Octave Scale")
+    return scale, blend
+
+
+def _strokes(g: Graph, space: str, enhance, position):
+    """The stroke texture at two octaves of the surface, and the Charcoal Strokes group."""
+    stroke_position = enhance["Stroke Position"]
+    if space == "object":
+        scale, blend = _zoom_octave(g)
+    else:  # screen and UV grain keep one scale: no zoom to follow
+        scale, blend = 1.0, 0.0
+    near_at = g.add("ShaderNodeVectorMath", "Near Position", {"operation": "SCALE"}, Vector=stroke_position,
+                    Scale=scale)["Vector"]
+    far_at = g.add("ShaderNodeVectorMath", "Far Position", {"operation": "SCALE"}, Vector=near_at, Scale=0.5)["Vector"]
+    near, far = (g.add("ShaderNodeTexImage", name, {"interpolation": "Closest", "extension": "REPEAT"}, name,
+                       Vector=at) for name, at in zip(STROKE_IMAGE_NODES, (near_at, far_at)))
+    regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
+                    Vector=position, Scale=1.0 / 160.0, Detail=0.0)
+    return g.add("ShaderNodeGroup", STROKES_NODE, {"node_tree": Ref("node_group", STROKES)},
+                 Near=near["Color"], Far=far["Color"], **{
+                     "Enhanced Shade": enhance["Enhanced Shade"], "Near Rubbed": near["Alpha"],
+                     "Far Rubbed": far["Alpha"], "Octave Blend": blend, "Region": regions["Color"]})
+
+
+def _aov(g: Graph, name: str, value) -> None:
+    g.add("ShaderNodeOutputAOV", f"AOV {name}", {"aov_name": name}, Value=value)
+
+
 def material_spec(settings: CharcoalSettings) -> GraphSpec:
-    """The material tree for these settings (its structure depends on light and grain space)."""
-    light, space = settings.structure()
-    g = Graph(f"Charcoal material ({light}, {space})", tree_type="Material")
+    """The material tree for these settings (its structure depends on light, grain space and
+    grain mode)."""
+    light, space, mode = settings.structure()
+    g = Graph(f"Charcoal material ({light}, {space}, {mode})", tree_type="Material")
     geometry = g.add("ShaderNodeNewGeometry", "Geometry")
-    shade = _light_stage(g, light, geometry)
+    shade = _reflected(g, _light_stage(g, light, geometry, _shading_normal(g, geometry)))
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     position = _grain_position(g, space)
     enhance = g.add("ShaderNodeGroup", ENHANCE_NODE, {"node_tree": Ref("node_group", ENHANCE)},
                     Shade=shade, **{"Curve Shade": curve["Value"], "Grain Position": position})
-    # Closest: the CET is already blurred at texel scale and drawn at about a texel per pixel,
-    # so bilinear adds little, while EEVEE's mipmapped Linear sampling measured 4-15x slower
-    # per render on a software GPU (llvmpipe), where batch renders and CI run.
-    image = g.add("ShaderNodeTexImage", IMAGE_NODE, {"interpolation": "Closest", "extension": "REPEAT"},
-                  "CET", Vector=enhance["Lookup"])
+    if mode == "paper":
+        # Closest: the CET is already blurred at texel scale and drawn at about a texel per pixel,
+        # so bilinear adds little, while EEVEE's mipmapped Linear sampling measured 4-15x slower
+        # per render on a software GPU (llvmpipe), where batch renders and CI run.
+        image = g.add("ShaderNodeTexImage", IMAGE_NODE, {"interpolation": "Closest", "extension": "REPEAT"},
+                      "CET", Vector=enhance["Lookup"])
+        grain, rubbed, smudge_shade = image["Color"], image["Color"], enhance["Enhanced Shade"]
+    else:
+        strokes = _strokes(g, space, enhance, position)
+        grain, rubbed, smudge_shade = strokes["Strokes"], strokes["Rubbed"], strokes["Smudge Shade"]
+        _aov(g, "charcoal_chalk", strokes["Chalk"])
     smudge = g.add("ShaderNodeGroup", SMUDGE_NODE, {"node_tree": Ref("node_group", SMUDGE)},
-                   Grain=image["Color"], Shade=enhance["Shade"], **{"Enhanced Shade": enhance["Enhanced Shade"]})
+                   Grain=grain, Shade=enhance["Shade"], **{
+                       "Rubbed Grain": rubbed, "Enhanced Shade": enhance["Enhanced Shade"],
+                       "Smudge Shade": smudge_shade})
     g.add("ShaderNodeOutputMaterial", OUTPUT_NODE, {"target": "ALL"}, Surface=smudge["Shader"])
+    for name, value in (("charcoal_shade", enhance["Shade"]), ("charcoal_enhanced", enhance["Enhanced Shade"]),
+                        ("charcoal_grain", grain), ("charcoal_tone", smudge["Display"])):
+        _aov(g, name, value)
     return g.spec()

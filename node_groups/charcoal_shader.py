@@ -19,8 +19,8 @@ from .graph import Graph
 ENHANCE = "Charcoal Enhance"
 SMUDGE = "Charcoal Smudge"
 # Bump when a group's nodes or links change: saved files with an older group get it rebuilt.
-ENHANCE_VERSION = 1
-SMUDGE_VERSION = 1
+ENHANCE_VERSION = 2
+SMUDGE_VERSION = 2
 
 
 def enhance_spec():
@@ -73,24 +73,33 @@ def enhance_spec():
     half = g.math("DIVIDE", 0.5, height, name="Half Texel")
     v = g.clamp(v_raw, half, g.math("SUBTRACT", 1.0, half, name="Top Texel"), name="V")
     lookup = g.add("ShaderNodeCombineXYZ", "Lookup", X=u, Y=v, Z=0.0)
+    # The stroke texture is looked up in the plane only (the tone is its threshold).
+    stroke_position = g.add("ShaderNodeCombineXYZ", "Stroke Position", X=u,
+                            Y=g.math("DIVIDE", across_texels, height, name="Across V"), Z=0.0)
 
     g.output("Shade", shade)
     g.output("Enhanced Shade", enhanced)
     g.output("Lookup", lookup["Vector"], type="VECTOR")
+    g.output("Stroke Position", stroke_position["Vector"], type="VECTOR")
     return g.spec()
 
 
 def smudge_spec():
     g = Graph(SMUDGE, version=SMUDGE_VERSION, description="Grainy strokes, smudging and output stage")
-    grain = g.input("Grain", default=1.0, min=0.0, max=1.0, description="The CET sample")
+    grain = g.input("Grain", default=1.0, min=0.0, max=1.0, description="The CET sample, or the strokes")
+    rubbed = g.input("Rubbed Grain", default=1.0, min=0.0, max=1.0,
+                     description="What smudging turns the grain into (the grain itself for the paper's CET)")
     enhanced = g.input("Enhanced Shade", default=0.5, min=0.0, max=1.0)
+    modulation = g.input("Smudge Shade", default=0.5, min=0.0, max=1.0,
+                         description="What smudging multiplies by (the enhanced shade in the paper)")
     shade = g.input("Shade", default=0.5, min=0.0, max=1.0)
     smudge = g.input("Smudge", default=0.0, min=0.0, max=1.0, description="0 grainy strokes, 1 smudged")
     stage = g.input("Stage", default=0.0, min=0.0, max=3.0, description="0 final, 1 shade, 2 enhanced, 3 grain")
 
     # Smudging: the textured model modulated by the enhanced model, by `smudge`.
-    modulation = g.mix(smudge, 1.0, enhanced, name="Smudge Amount")
-    final = g.math("MULTIPLY", grain, modulation, name="Smudged", label="Grain x C(N.L)")
+    smeared = g.mix(smudge, grain, rubbed, name="Rub Grain")
+    amount = g.mix(smudge, 1.0, modulation, name="Smudge Amount")
+    final = g.math("MULTIPLY", smeared, amount, name="Smudged", label="Grain x C(N.L)")
 
     shown = g.mix(g.equals(stage, 1, name="Is Shade Stage"), final, shade, name="Stage Shade")
     shown = g.mix(g.equals(stage, 2, name="Is Enhanced Stage"), shown, enhanced, name="Stage Enhanced")

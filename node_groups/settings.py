@@ -13,10 +13,12 @@ import math
 from dataclasses import asdict, dataclass, fields, replace
 
 from ..textures import validate
-from ..textures import CETSpec, Gamma, Operator, PiecewiseLinear, Step, operator_from_dict
+from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 
 OPERATORS = ("gamma", "curve", "step")
-LIGHTS = ("headlight", "sun", "scene")
+LIGHTS = ("key", "headlight", "sun", "scene")
+GRAIN_MODES = ("strokes", "paper")
+SIMPLIFY = ("auto", "on", "off")
 GRAIN_SPACES = ("object", "uv", "screen")
 STAGES = ("final", "shade", "enhanced", "grain")
 
@@ -49,7 +51,7 @@ class CharcoalSettings:
 
     # The contrast enhanced model: which operator C is applied to the shade N.L.
     operator: str = "gamma"  # gamma | curve | step
-    gamma: float = 2.5  # y = x^gamma
+    gamma: float = 1.8  # y = x^gamma
     curve: tuple = ((0.0, 0.0), (0.35, 0.08), (0.75, 0.55), (1.0, 1.0))  # piecewise-linear points
     levels: int = 3  # step: levels + 1 flat tones
     # The contrast enhanced texture. Its operator defaults to the model's (a gamma for a step
@@ -59,6 +61,25 @@ class CharcoalSettings:
     grain_size: float = 1.0  # texels
     blur: float = 0.8  # texels
     seed: int = 0
+    # Which grain: nested charcoal strokes (the default) or the paper's exact CET lookup
+    # (u, v = C(N.L)), kept for the paper's Figure 5 and the stage tests.
+    grain_mode: str = "strokes"  # strokes | paper
+    stroke_density: float = 2.5  # strokes: how many times the strokes cover the texture
+    mark_length: float = 16.0  # strokes: mean stroke length, texels
+    mark_width: float = 2.0  # strokes: mean stroke width, texels
+    paper_light: float = 0.8  # enhanced shade above which the paper is left bare
+    darkest: float = 0.16  # tone of the heaviest charcoal: matte, never black
+    hatching: float = 0.5  # cross-hatching in the darks, 0 .. 1
+    softness: float = 0.06  # tone range over which a mark's edge fades in
+    smudge_depth: float = 0.3  # strokes: how far smudging darkens by the enhanced shade
+    reflected_light: float = 0.2  # lift of the shadow's far side (0: the paper's clamped N.L)
+    # Simplify as an artist does: blur the shading normal over the mesh before the lookup
+    # (a Geometry Nodes modifier), so a scan's small bumps stop breaking the strokes.
+    simplify: str = "auto"  # auto (on for dense meshes) | on | off
+    simplify_iterations: int = 12  # blur passes over the mesh's neighbours
+    # Object space: pixels per world unit on screen when the material was applied; strokes
+    # switch octaves (keep their width on screen) as the camera zooms away from that.
+    zoom_reference: float = 100.0
     # How the CET is laid on the surface.
     grain_space: str = "object"  # object | uv | screen
     uv_map: str = ""  # "" = the active UV map
@@ -75,7 +96,7 @@ class CharcoalSettings:
     # Smudging: 0 grainy strokes only, 1 the paper's smudged look (texture x enhanced shade).
     smudge: float = 0.0
     # The light at infinity of N.L.
-    light: str = "headlight"  # headlight | sun | scene
+    light: str = "key"  # key (upper left, fixed to the view) | headlight | sun | scene
     sun: str = ""  # name of the Sun object for light = sun
     # What the material shows (the paper's Figure 2 stages).
     stage: str = "final"  # final | shade | enhanced | grain
@@ -93,6 +114,19 @@ class CharcoalSettings:
         set_("grain_size", _number("grain_size", self.grain_size, 1.0, 16.0))
         set_("blur", _number("blur", self.blur, 0.0, 8.0))
         set_("seed", _number("seed", self.seed, 0, 2**31 - 1, integer=True))
+        _choice("grain_mode", self.grain_mode, GRAIN_MODES)
+        set_("stroke_density", _number("stroke_density", self.stroke_density, 0.05, 16.0))
+        set_("mark_length", _number("mark_length", self.mark_length, 2.0, 128.0))
+        set_("mark_width", _number("mark_width", self.mark_width, 0.5, 32.0))
+        set_("paper_light", _number("paper_light", self.paper_light, 0.05, 1.0))
+        set_("darkest", _number("darkest", self.darkest, 0.0, 0.9))
+        set_("hatching", _number("hatching", self.hatching, 0.0, 1.0))
+        set_("softness", _number("softness", self.softness, 0.005, 0.5))
+        set_("smudge_depth", _number("smudge_depth", self.smudge_depth, 0.0, 1.0))
+        set_("reflected_light", _number("reflected_light", self.reflected_light, 0.0, 1.0))
+        _choice("simplify", self.simplify, SIMPLIFY)
+        set_("simplify_iterations", _number("simplify_iterations", self.simplify_iterations, 1, 200, integer=True))
+        set_("zoom_reference", _number("zoom_reference", self.zoom_reference, 1e-6, 1e9))
         _choice("grain_space", self.grain_space, GRAIN_SPACES)
         if not isinstance(self.uv_map, str):
             raise ValueError(f"uv_map must be a UV map name, got {self.uv_map!r}")
@@ -149,8 +183,18 @@ class CharcoalSettings:
         return {"gamma": lambda: Gamma(self.gamma), "curve": lambda: PiecewiseLinear(self.curve),
                 "step": lambda: Step(self.levels)}[self.operator]()
 
-    def texture_spec(self) -> CETSpec:
-        """The CET this material samples."""
+    def texture_spec(self):
+        """The texture this material samples: a StrokeSpec, or the paper's CETSpec."""
+        if self.grain_mode == "strokes":
+            # The construction's C(U) is the identity here: the model's C already sets the tone
+            # that the thresholds are compared with, and applying it to both would cancel it
+            # (coverage 1 - C^-1(C(N.L)) = 1 - N.L, a gamma slider that does nothing).
+            return StrokeSpec(Identity(), self.stroke_density, TEXTURE_SIZE, TEXTURE_SIZE, self.mark_length,
+                              self.mark_width, seed=self.seed)
+        return self.cet_spec()
+
+    def cet_spec(self) -> CETSpec:
+        """The paper's CET for these settings (the texture of grain mode 'paper')."""
         if self.texture_operator is not None:
             op = operator_from_dict(self.texture_operator)
         elif self.operator == "step":
@@ -164,11 +208,11 @@ class CharcoalSettings:
         the model's operator (a slider, a keyframe) move socket values only, never the image."""
         if self.texture_operator is not None:
             return self
-        return self.updated(texture_operator=self.texture_spec().operator.to_dict())
+        return self.updated(texture_operator=self.cet_spec().operator.to_dict())
 
     def structure(self) -> tuple:
         """The settings that decide which nodes exist and how they link."""
-        return (self.light, self.grain_space)
+        return (self.light, self.grain_space, self.grain_mode)
 
     def socket_values(self) -> dict:
         """{(node name, input socket): value} for every value the settings set in the graph."""
@@ -187,6 +231,13 @@ class CharcoalSettings:
         smudge = {"Smudge": self.smudge, "Stage": float(STAGES.index(self.stage))}
         values = {("Charcoal Enhance", k): v for k, v in enhance.items()}
         values.update({("Charcoal Smudge", k): v for k, v in smudge.items()})
+        values[("Reflected Light", "Value_001")] = -self.reflected_light
+        if self.grain_mode == "strokes":
+            strokes = {"Paper Light": self.paper_light, "Darkest": self.darkest, "Hatching": self.hatching,
+                       "Softness": self.softness, "Smudge Depth": self.smudge_depth}
+            values.update({("Charcoal Strokes", k): v for k, v in strokes.items()})
+            if self.grain_space == "object":
+                values[("Zoom Octave", "Value")] = self.zoom_reference
         if self.grain_space == "object":
             values[("Grain Mapping", "Rotation")] = self.object_plane
             values[("Grain Mapping", "Scale")] = self.object_scale

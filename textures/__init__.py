@@ -9,7 +9,7 @@ Never imports bpy, so scripts and tests use it in plain Python::
     bank = textures.build_bank("/tmp/charcoal")  # reused when valid
 """
 
-from .bank import Bank, BankEntry, CETSpec, PaperSpec, build_bank, default_specs, ensure_texture, spec_from_dict
+from .bank import Bank, BankEntry, CETSpec, PaperSpec, StrokeSpec, build_bank, default_specs, ensure_texture, spec_from_dict
 from .cet import cet
 from .operators import (
     OPERATOR_KINDS,
@@ -21,10 +21,11 @@ from .operators import (
     operator_from_dict,
 )
 from .paper import paper
+from .strokes import strokes
 from .png import read_png16, write_png16
 
 __all__ = [
     "Operator", "Gamma", "PiecewiseLinear", "Step", "Identity", "OPERATOR_KINDS",
-    "operator_from_dict", "cet", "paper", "CETSpec", "PaperSpec", "Bank", "BankEntry",
+    "operator_from_dict", "cet", "strokes", "paper", "CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry",
     "build_bank", "default_specs", "ensure_texture", "spec_from_dict", "read_png16", "write_png16",
 ]

@@ -21,9 +21,10 @@ import numpy as np
 from .cet import cet, check_cet_params
 from .operators import Gamma, Operator, operator_from_dict
 from .paper import check_paper_params, paper
-from .png import write_png16
+from .png import write_png16, write_png16_rgba
+from .strokes import check_stroke_params, strokes
 
-__all__ = ["CETSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "ensure_texture", "spec_from_dict"]
+__all__ = ["CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "ensure_texture", "spec_from_dict"]
 
 MANIFEST = "bank.json"
 FORMAT_VERSION = 1  # bump when generation changes, so old caches are rebuilt
@@ -74,6 +75,45 @@ class CETSpec:
 
 
 @dataclass(frozen=True)
+class StrokeSpec:
+    """Parameters of one stroke texture (see charcoal.textures.strokes): an RGBA threshold map."""
+
+    operator: Operator = field(default_factory=lambda: Gamma(1.0))
+    density: float = 2.5
+    width: int = 512
+    height: int = 512
+    length: float = 16.0
+    thickness: float = 2.0
+    angle_spread: float = 7.0
+    cross_angle: float = 62.0
+    seed: int = 0
+    kind = "strokes"
+    channels = 4
+
+    def __post_init__(self):
+        if not isinstance(self.operator, Operator):
+            raise ValueError(f"operator must be a charcoal.textures operator, got {self.operator!r}")
+        names = ("density", "width", "height", "length", "thickness", "angle_spread", "cross_angle", "seed")
+        values = check_stroke_params(*(getattr(self, n) for n in names))
+        for name, value in zip(names, values):
+            object.__setattr__(self, name, value)
+
+    def params(self) -> dict:
+        return {"kind": self.kind, "operator": self.operator.to_dict(), "density": float(self.density),
+                "width": self.width, "height": self.height, "length": float(self.length),
+                "thickness": float(self.thickness), "angle_spread": float(self.angle_spread),
+                "cross_angle": float(self.cross_angle), "seed": self.seed}
+
+    @property
+    def name(self) -> str:
+        return f"strokes_{self.operator.label}_l{self.length:g}_{_params_key(self.params())}"
+
+    def generate(self) -> np.ndarray:
+        return strokes(self.operator, self.density, self.width, self.height, self.length, self.thickness,
+                       self.angle_spread, self.cross_angle, self.seed)
+
+
+@dataclass(frozen=True)
 class PaperSpec:
     """Parameters of one paper texture (see charcoal.textures.paper)."""
 
@@ -119,7 +159,10 @@ def spec_from_dict(params: dict):
         return CETSpec(**params)
     if kind == "paper":
         return PaperSpec(**params)
-    raise ValueError(f"bank entry kind must be 'cet' or 'paper', got {kind!r}")
+    if kind == "strokes":
+        params["operator"] = operator_from_dict(params["operator"])
+        return StrokeSpec(**params)
+    raise ValueError(f"bank entry kind must be 'cet', 'strokes' or 'paper', got {kind!r}")
 
 
 # The paper's Figure 3 operators times a range of grain densities (Figure 4), plus three paper
@@ -205,7 +248,8 @@ def _ensure_entry(folder: Path, old: dict | None, spec) -> tuple:
         return old, False
     path = folder / f"{name}.png"
     image = spec.generate()
-    _atomic_write_bytes(path, lambda tmp: write_png16(tmp, image))
+    writer = write_png16_rgba if image.ndim == 3 else write_png16
+    _atomic_write_bytes(path, lambda tmp: writer(tmp, image))
     return {"name": name, "params": params, "file": path.name, "sha256": _sha256(path)}, True
 
 

@@ -12,7 +12,7 @@ import zlib
 
 import numpy as np
 
-__all__ = ["write_png16", "read_png16", "to_uint16"]
+__all__ = ["write_png16", "write_png16_rgba", "read_png16", "to_uint16"]
 
 _SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -45,6 +45,22 @@ def write_png16(path, image: np.ndarray, bottom_up: bool = True) -> None:
         + _chunk(b"IDAT", zlib.compress(raw.tobytes(), 1))
         + _chunk(b"IEND", b"")
     )
+    with open(path, "wb") as handle:
+        handle.write(data)
+
+
+def write_png16_rgba(path, image: np.ndarray, bottom_up: bool = True) -> None:
+    """Write a float (height, width, 4) image in [0, 1] as a 16-bit RGBA PNG (straight alpha:
+    the four channels are independent data fields, never composited)."""
+    if image.ndim != 3 or image.shape[2] != 4:
+        raise ValueError(f"image must be (height, width, 4), got shape {image.shape}")
+    rows = to_uint16(image[::-1] if bottom_up else image)
+    height, width, _ = rows.shape
+    raw = np.zeros((height, 1 + 8 * width), dtype=np.uint8)
+    raw[:, 1:] = np.ascontiguousarray(rows).view(np.uint8).reshape(height, 8 * width)
+    header = struct.pack(">IIBBBBB", width, height, 16, 6, 0, 0, 0)
+    data = (_SIGNATURE + _chunk(b"IHDR", header) + _chunk(b"IDAT", zlib.compress(raw.tobytes(), 1))
+            + _chunk(b"IEND", b""))
     with open(path, "wb") as handle:
         handle.write(data)
 

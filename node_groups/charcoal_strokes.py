@@ -1,0 +1,114 @@
+"""The shared shader group "Charcoal Strokes": nested charcoal marks from the stroke texture.
+
+The default grain mode. The paper's CET lookup (u, v = C(N.L)) walks across CET rows that share
+no grains wherever the shade moves; here the enhanced shade is a threshold instead (see
+textures/strokes.py): a texel is charcoal where its stroke threshold is above the tone, so
+darker tones only add marks and a moving light redraws almost nothing.
+
+    tone      = clamp(C(N.L) / paper light)          above `Paper Light`: bare paper
+    mark      = smoothstep(tone - soft, tone + soft, threshold)
+    strokes   = max(main direction, cross-hatching in the darks, broad side-of-stick strokes)
+    value     = 1 - marks x (1 - darkest)            matte darks, never pure black
+    rubbed    = the same from the blurred field      smudged passages keep their strokes
+
+The texture is sampled at two octaves of the surface position ("Near", "Far", blended by
+`Octave Blend`, as infinite-zoom textures do) so strokes keep their width on screen while they
+stay on the surface. A low-frequency noise ("Region") picks the main stroke direction per region
+and where broad strokes sit, so no single texture covers the whole figure alike.
+"""
+
+from __future__ import annotations
+
+from .graph import Graph
+
+STROKES = "Charcoal Strokes"
+STROKES_VERSION = 1
+
+
+def _unit(g: Graph, operation: str, a, b, c=None, name: str = "", label: str = ""):
+    """A Math node with its result clamped to [0, 1] (the node's own clamp: no extra node)."""
+    inputs = {"Value": a, "Value_001": b}
+    if c is not None:
+        inputs["Value_002"] = c
+    return g.add("ShaderNodeMath", name, {"operation": operation, "use_clamp": True}, label or name,
+                 **inputs)["Value"]
+
+
+def _mark(g: Graph, threshold, tone, sharpness, name: str):
+    """smoothstep-like ramp: 1 where the threshold is above the tone, over 1/sharpness."""
+    over = g.math("SUBTRACT", threshold, tone, name=f"{name} Over Tone")
+    return _unit(g, "MULTIPLY_ADD", over, sharpness, 0.5, name=name)
+
+
+def strokes_spec():
+    g = Graph(STROKES, version=STROKES_VERSION, description="Nested charcoal strokes from the enhanced shade")
+    enhanced = g.input("Enhanced Shade", default=0.5, min=0.0, max=1.0, description="C(N.L)")
+    near = g.input("Near", "COLOR", default=(0.0, 0.0, 0.0, 1.0), description="Stroke texture at the finer octave")
+    near_rubbed = g.input("Near Rubbed", default=0.0, min=0.0, max=1.0)
+    far = g.input("Far", "COLOR", default=(0.0, 0.0, 0.0, 1.0), description="Stroke texture at the coarser octave")
+    far_rubbed = g.input("Far Rubbed", default=0.0, min=0.0, max=1.0)
+    blend = g.input("Octave Blend", default=0.0, min=0.0, max=1.0, description="0 near, 1 far")
+    region = g.input("Region", "COLOR", default=(0.5, 0.5, 0.5, 1.0), description="Low-frequency noise per region")
+    paper_light = g.input("Paper Light", default=0.8, min=0.05, max=1.0,
+                          description="Enhanced shade above which the paper is left bare")
+    darkest = g.input("Darkest", default=0.16, min=0.0, max=1.0, description="Tone of the heaviest charcoal")
+    softness = g.input("Softness", default=0.06, min=0.005, max=0.5, description="Tone range of a mark's edge")
+    hatching = g.input("Hatching", default=0.5, min=0.0, max=1.0, description="Cross-hatching in the darks")
+    smudge_depth = g.input("Smudge Depth", default=0.3, min=0.0, max=1.0,
+                           description="How far smudging darkens by the enhanced shade")
+
+    mixed = g.add("ShaderNodeMix", "Octaves", {"data_type": "RGBA", "blend_type": "MIX", "clamp_factor": True},
+                  "Blend Octaves", Factor_Float=blend, A_Color=near, B_Color=far)["Result_Color"]
+    fields = g.add("ShaderNodeSeparateColor", "Stroke Fields", Color=mixed)
+    rubbed_field = g.mix(blend, near_rubbed, far_rubbed, name="Rubbed Field")
+    regions = g.add("ShaderNodeSeparateColor", "Regions", Color=region)
+
+    tone = _unit(g, "DIVIDE", enhanced, paper_light, name="Tone", label="Tone (1 = bare paper)")
+    sharp = g.math("DIVIDE", 0.5, softness, name="Sharpness")
+    # Region masks: the noise is near 0.5 on average; a steep ramp makes patches, not a blend.
+    direction = _unit(g, "MULTIPLY_ADD", regions["Red"], 8.0, -3.5, name="Direction Region")
+    broad_region = _unit(g, "MULTIPLY_ADD", regions["Green"], 5.0, -2.3, name="Broad Region")
+    main = g.mix(direction, fields["Red"], fields["Green"], name="Main Field")
+    other = g.mix(direction, fields["Green"], fields["Red"], name="Other Field")
+
+    main_marks = _mark(g, main, tone, sharp, "Main Marks")
+    # Cross-hatching: the other direction, only in tones below about 0.45.
+    hatch_tone = g.math("MULTIPLY", tone, 2.2, name="Hatch Tone")
+    hatch = g.math("MULTIPLY", _mark(g, other, hatch_tone, sharp, "Hatch Marks"), hatching, name="Hatching Amount")
+    # Broad strokes: the side of the stick, softer edged and lighter.
+    broad = _mark(g, fields["Blue"], tone, g.math("MULTIPLY", sharp, 0.5, name="Broad Sharpness"), "Broad Marks")
+    broad = g.math("MULTIPLY", g.math("MULTIPLY", broad, broad_region, name="Broad Where"), 0.7, name="Broad Amount")
+    marks = g.math("MAXIMUM", g.math("MAXIMUM", main_marks, hatch, name="Marks And Hatching"), broad, name="Marks")
+
+    # Rubbed: the blurred field with a wide ramp gives mid greys, and the strokes stay on top.
+    rubbed_marks = _mark(g, rubbed_field, tone, 2.5, "Rubbed Marks")
+    rubbed = g.math("MAXIMUM", g.math("MULTIPLY", marks, 0.8, name="Strokes Under Rub"),
+                    g.math("MULTIPLY", rubbed_marks, 0.85, name="Rub Amount"), name="Rubbed")
+
+    # Pressure: a hand presses lighter in light passages and unevenly along the page. Taken from
+    # the mark's own threshold (constant along a stroke), not from the tone (which would lay a
+    # smooth CG gradient under the marks): strokes that already show in light tones are light
+    # grey, the darks add heavier ones. Still nested: a mark never changes once drawn.
+    tone_pressure = g.math("MULTIPLY_ADD", g.math("POWER", main, 3.0, name="Light Marks"), -0.55, 1.0,
+                           name="Tone Pressure")
+    patch_pressure = g.math("MULTIPLY_ADD", fields["Blue"], 0.2, 0.8, name="Patch Pressure")
+    weight = g.math("MULTIPLY", g.math("MULTIPLY", tone_pressure, patch_pressure, name="Pressure"),
+                    g.math("SUBTRACT", 1.0, darkest, name="Heaviest"), name="Charcoal Weight")
+    strokes = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", marks, weight, name="Stroke Darkness"), name="Strokes Value")
+    rubbed_value = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", rubbed, weight, name="Rubbed Darkness"),
+                          name="Rubbed Value")
+    # What smudging multiplies by: the enhanced shade (the paper's smudge), compressed so the
+    # strokes stay visible through it and bare paper stays bare.
+    smudge_shade = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("SUBTRACT", 1.0, tone, name="Tone Darkness"),
+                                                  smudge_depth, name="Smudge Darkening"), name="Smudge Shade")
+
+    # White chalk (on toned paper) where the shade is above the paper light: 0 at it, 1 at full light.
+    chalk = _unit(g, "DIVIDE", g.math("SUBTRACT", enhanced, paper_light, name="Above Paper Light"),
+                  g.math("SUBTRACT", 1.0001, paper_light, name="Light Range"), name="Chalk")
+
+    g.output("Strokes", strokes)
+    g.output("Rubbed", rubbed_value)
+    g.output("Smudge Shade", smudge_shade)
+    g.output("Tone", tone)
+    g.output("Chalk", chalk)
+    return g.spec()
