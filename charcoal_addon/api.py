@@ -17,7 +17,7 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from . import colour, compat, material as charcoal_material, paper as charcoal_paper, properties
+from . import colour, compat, material as charcoal_material, paper as charcoal_paper, properties, simplify
 from .messages import CharcoalError, info, warn
 
 __all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
@@ -143,6 +143,7 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     charcoal_material.configure(mat, chosen, scene)
     for obj in meshes:
         _assign(obj, mat)
+        simplify.update(obj, chosen.simplify, chosen.simplify_iterations)
     message = colour.use_display_values(scene)
     if message:
         info(message)

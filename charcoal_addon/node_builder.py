@@ -32,7 +32,8 @@ def _socket(sockets, key: str, where: str):
 
 
 def _socket_key(node, socket) -> str:
-    if node.bl_idname in ("NodeGroupInput", "NodeGroupOutput", "ShaderNodeGroup", "CompositorNodeGroup"):
+    if node.bl_idname in ("NodeGroupInput", "NodeGroupOutput", "ShaderNodeGroup", "CompositorNodeGroup",
+                          "GeometryNodeGroup"):
         return socket.name
     return socket.identifier
 
@@ -60,7 +61,7 @@ def tree_signature(tree) -> tuple:
     interface = getattr(tree, "interface", None)
     items = [i for i in interface.items_tree if i.item_type == "SOCKET"] if interface else []
     kinds = {"NodeSocketFloat": "FLOAT", "NodeSocketVector": "VECTOR", "NodeSocketColor": "COLOR",
-             "NodeSocketShader": "SHADER"}
+             "NodeSocketShader": "SHADER", "NodeSocketInt": "INT", "NodeSocketGeometry": "GEOMETRY"}
     ins = tuple((i.name, kinds.get(i.socket_type, i.socket_type)) for i in items if i.in_out == "INPUT")
     outs = tuple((i.name, kinds.get(i.socket_type, i.socket_type)) for i in items if i.in_out == "OUTPUT")
     return nodes, links, ins, outs

@@ -37,7 +37,9 @@ def _unit(g: Graph, operation: str, a, b, c=None, name: str = "", label: str = "
 def _mark(g: Graph, threshold, tone, sharpness, name: str):
     """smoothstep-like ramp: 1 where the threshold is above the tone, over 1/sharpness."""
     over = g.math("SUBTRACT", threshold, tone, name=f"{name} Over Tone")
-    return _unit(g, "MULTIPLY_ADD", over, sharpness, 0.5, name=name)
+    # Starts at the tone itself: a texel whose threshold is at or below it stays paper, so the
+    # lightest tone (1) is bare paper however soft the edges.
+    return _unit(g, "MULTIPLY", over, sharpness, name=name)
 
 
 def strokes_spec():
@@ -64,7 +66,7 @@ def strokes_spec():
     regions = g.add("ShaderNodeSeparateColor", "Regions", Color=region)
 
     tone = _unit(g, "DIVIDE", enhanced, paper_light, name="Tone", label="Tone (1 = bare paper)")
-    sharp = g.math("DIVIDE", 0.5, softness, name="Sharpness")
+    sharp = g.math("DIVIDE", 1.0, softness, name="Sharpness")
     # Region masks: the noise is near 0.5 on average; a steep ramp makes patches, not a blend.
     direction = _unit(g, "MULTIPLY_ADD", regions["Red"], 8.0, -3.5, name="Direction Region")
     broad_region = _unit(g, "MULTIPLY_ADD", regions["Green"], 5.0, -2.3, name="Broad Region")
@@ -77,11 +79,17 @@ def strokes_spec():
     hatch = g.math("MULTIPLY", _mark(g, other, hatch_tone, sharp, "Hatch Marks"), hatching, name="Hatching Amount")
     # Broad strokes: the side of the stick, softer edged and lighter.
     broad = _mark(g, fields["Blue"], tone, g.math("MULTIPLY", sharp, 0.5, name="Broad Sharpness"), "Broad Marks")
-    broad = g.math("MULTIPLY", g.math("MULTIPLY", broad, broad_region, name="Broad Where"), 0.7, name="Broad Amount")
-    marks = g.math("MAXIMUM", g.math("MAXIMUM", main_marks, hatch, name="Marks And Hatching"), broad, name="Marks")
+    broad = g.math("MULTIPLY", g.math("MULTIPLY", broad, broad_region, name="Broad Where"), 0.5, name="Broad Amount")
+    marks = g.math("MAXIMUM", g.math("MAXIMUM", main_marks, hatch, name="Marks And Hatching"), broad, name="Strokes")
+    # The deepest shadows are filled in between the strokes (charcoal worked into the paper),
+    # from the rubbed field so the fill has the strokes' grain, not a smooth gradient.
+    fill = g.math("MULTIPLY", _unit(g, "MULTIPLY_ADD", tone, -4.0, 1.4, name="Deep Shadow"),
+                  _mark(g, rubbed_field, g.math("MULTIPLY", tone, 0.5, name="Fill Tone"), 4.0, "Fill Marks"),
+                  name="Shadow Fill")
+    marks = g.math("MAXIMUM", marks, g.math("MULTIPLY", fill, 0.85, name="Fill Amount"), name="Marks")
 
     # Rubbed: the blurred field with a wide ramp gives mid greys, and the strokes stay on top.
-    rubbed_marks = _mark(g, rubbed_field, tone, 2.5, "Rubbed Marks")
+    rubbed_marks = _mark(g, rubbed_field, tone, 5.0, "Rubbed Marks")
     rubbed = g.math("MAXIMUM", g.math("MULTIPLY", marks, 0.8, name="Strokes Under Rub"),
                     g.math("MULTIPLY", rubbed_marks, 0.85, name="Rub Amount"), name="Rubbed")
 
@@ -89,9 +97,9 @@ def strokes_spec():
     # the mark's own threshold (constant along a stroke), not from the tone (which would lay a
     # smooth CG gradient under the marks): strokes that already show in light tones are light
     # grey, the darks add heavier ones. Still nested: a mark never changes once drawn.
-    tone_pressure = g.math("MULTIPLY_ADD", g.math("POWER", main, 3.0, name="Light Marks"), -0.55, 1.0,
+    tone_pressure = g.math("MULTIPLY_ADD", g.math("POWER", main, 3.0, name="Light Marks"), -0.45, 1.0,
                            name="Tone Pressure")
-    patch_pressure = g.math("MULTIPLY_ADD", fields["Blue"], 0.2, 0.8, name="Patch Pressure")
+    patch_pressure = g.math("MULTIPLY_ADD", fields["Blue"], 0.12, 0.88, name="Patch Pressure")
     weight = g.math("MULTIPLY", g.math("MULTIPLY", tone_pressure, patch_pressure, name="Pressure"),
                     g.math("SUBTRACT", 1.0, darkest, name="Heaviest"), name="Charcoal Weight")
     strokes = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", marks, weight, name="Stroke Darkness"), name="Strokes Value")

@@ -65,10 +65,10 @@ class CharcoalSettings:
     # (u, v = C(N.L)), kept for the paper's Figure 5 and the stage tests.
     grain_mode: str = "strokes"  # strokes | paper
     stroke_density: float = 2.5  # strokes: how many times the strokes cover the texture
-    mark_length: float = 16.0  # strokes: mean stroke length, texels
-    mark_width: float = 2.0  # strokes: mean stroke width, texels
-    paper_light: float = 0.8  # enhanced shade above which the paper is left bare
-    darkest: float = 0.16  # tone of the heaviest charcoal: matte, never black
+    mark_length: float = 18.0  # strokes: mean stroke length, texels
+    mark_width: float = 2.6  # strokes: mean stroke width, texels
+    paper_light: float = 0.7  # enhanced shade above which the paper is left bare
+    darkest: float = 0.13  # tone of the heaviest charcoal: matte, never black
     hatching: float = 0.5  # cross-hatching in the darks, 0 .. 1
     softness: float = 0.06  # tone range over which a mark's edge fades in
     smudge_depth: float = 0.3  # strokes: how far smudging darkens by the enhanced shade
@@ -83,7 +83,7 @@ class CharcoalSettings:
     # How the CET is laid on the surface.
     grain_space: str = "object"  # object | uv | screen
     uv_map: str = ""  # "" = the active UV map
-    grain_scale: float = 2.0  # pixels per texel (object space: at the framing when applied)
+    grain_scale: float = 1.4  # pixels per texel (object space: at the framing when applied)
     stroke_angle: float = 45.0  # degrees: direction of u, so of the strokes
     stroke_length: float = 12.0  # texels a stroke runs before the next one draws other grains
     grain_jitter: float = 16.0  # CET rows cycled across strokes (0 = the paper's pure lookup)
@@ -247,9 +247,12 @@ class CharcoalSettings:
 
 
 PRESETS = {
-    # The paper's styles (Figures 6 and 7): see README for which figure each follows.
-    "light_sketch": CharcoalSettings(gamma=3.5, density=0.5, smudge=0.0),  # closure: left teapot
-    "lightly_shaded": CharcoalSettings(gamma=2.0, density=1.0, smudge=0.35),  # missile, pig
-    "smudged": CharcoalSettings(gamma=2.2, density=1.2, smudge=1.0),  # bunny, venus
-    "toon": CharcoalSettings(operator="step", levels=2, density=1.0, smudge=1.0),  # section 6
+    # Strokes (the default grain): each style keeps the lights as bare paper.
+    # The paper's left teapot: low density, high contrast, no smudge; lit silhouettes dissolve.
+    "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.55, hatching=0.0, darkest=0.2, stroke_density=2.2,
+                                     smudge=0.0),
+    "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.7, hatching=0.4, smudge=0.25),  # missile, pig
+    # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus).
+    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=1.0),
+    "toon": CharcoalSettings(operator="step", levels=2, paper_light=0.9, hatching=0.3, smudge=0.5),  # section 6
 }

@@ -21,6 +21,8 @@ SOCKET_TYPES = {
     "VECTOR": "NodeSocketVector",
     "COLOR": "NodeSocketColor",
     "SHADER": "NodeSocketShader",
+    "INT": "NodeSocketInt",
+    "GEOMETRY": "NodeSocketGeometry",
 }
 
 

@@ -161,8 +161,8 @@ def strokes(
     cross = stroke_field(operator, density, width, height, length * 0.9, thickness, cross_angle, angle_spread,
                          0.2, seed + 1)
     broad = stroke_field(operator, density * 0.8, width, height, min(length * 2.2, min(width, height) / 4.0),
-                         thickness * 3.0, 14.0, angle_spread, 0.8, seed + 2)
+                         thickness * 2.0, 14.0, angle_spread, 0.7, seed + 2)
     # Rubbed: the fine strokes blurred across a few texels, re-ranked so it still nests.
-    rubbed = gaussian_blur(fine, max(1.0, thickness * 0.9), wrap_rows=True, wrap_cols=True)
+    rubbed = gaussian_blur(fine, max(0.8, thickness * 0.5), wrap_rows=True, wrap_cols=True)
     rubbed = operator.apply_unit(_rank(rubbed + 1e-6, np.random.default_rng(seed + 3))).astype(np.float32)
     return np.stack([fine, cross, broad, rubbed], axis=-1)

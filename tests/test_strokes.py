@@ -1,0 +1,158 @@
+"""The default grain mode, strokes, rendered with EEVEE: what a viewer of the drawing notices."""
+
+import math
+
+import numpy as np
+import pytest
+
+from scenes import block_means, render, sphere_scene, sun_rotation_towards
+
+pytestmark = pytest.mark.blender
+
+SIZE = 128
+
+
+@pytest.fixture
+def lit_sphere(bpy_module):
+    from charcoal.charcoal_addon import scene_setup
+
+    scene, obj = sphere_scene(size=SIZE, segments=128, rings=64)
+    sun = scene_setup.add_sun(scene, rotation=sun_rotation_towards((-0.5, 0.45, 0.75)))
+    bpy_module.context.view_layer.update()
+    return scene, obj, sun
+
+
+
+
+def test_turning_the_light_two_degrees_redraws_few_marks(lit_sphere, tmp_path):
+    """Coherence: darker tones only add marks, so a small light change flips few pixels
+    (the paper's CET lookup redraws the grain wherever the tone moves)."""
+    from charcoal.charcoal_addon import api
+
+    scene, obj, sun = lit_sphere
+    figures = {}
+    for mode in ("paper", "strokes"):
+        mat = api.apply([obj], name=f"Coherence {mode}", preset="lightly_shaded", light="sun", sun=sun.name,
+                        grain_mode=mode)
+        api.configure(mat, stage="shade")
+        inside = render(tmp_path, f"inside_{mode}", scene) > 0.01
+        api.configure(mat, stage="final")
+        sun.rotation_euler = sun_rotation_towards((-0.5, 0.45, 0.75))
+        before = render(tmp_path, f"before_{mode}", scene)
+        sun.rotation_euler.rotate_axis("X", math.radians(2.0))
+        after = render(tmp_path, f"after_{mode}", scene)
+        figures[mode] = float((np.abs(after - before)[inside] > 0.25).mean())
+    assert figures["strokes"] <= 0.05, figures
+    assert figures["paper"] > 2 * figures["strokes"], figures  # the old lookup for comparison
+
+
+def test_light_sketch_leaves_the_lights_as_bare_paper(lit_sphere, tmp_path):
+    """Closure: where N.L > 0.9 at least 70% of the pixels are paper white."""
+    from charcoal.charcoal_addon import api
+
+    scene, obj, sun = lit_sphere
+    mat = api.apply([obj], preset="light_sketch", light="sun", sun=sun.name)
+    api.configure(mat, stage="shade")
+    shade = render(tmp_path, "shade", scene)
+    api.configure(mat, stage="final")
+    final = render(tmp_path, "final", scene, samples=2)
+    background = np.median(final[:4, :4])
+    lit = shade > 0.9
+    assert lit.sum() > 100
+    assert (np.abs(final[lit] - background) <= 2 / 255).mean() >= 0.7
+
+
+def test_smudged_darks_are_matte_not_black(lit_sphere, tmp_path):
+    from charcoal.charcoal_addon import api
+
+    scene, obj, sun = lit_sphere
+    mat = api.apply([obj], preset="smudged", light="sun", sun=sun.name)
+    api.configure(mat, stage="shade")
+    inside = render(tmp_path, "inside", scene) > 0.0 + 1e-9
+    api.configure(mat, stage="final")
+    final = render(tmp_path, "final", scene, samples=2)
+    mask = _inside_disc(final.shape)
+    assert np.percentile(final[mask], 1) >= 0.08
+    assert final[mask].min() < 0.5  # still dark charcoal there
+
+
+def _spearman(a: np.ndarray, b: np.ndarray) -> float:
+    """Spearman's rank correlation, tied values sharing their mean rank (bare paper is a tie)."""
+    def ranks(x):
+        order = np.argsort(x, kind="stable")
+        r = np.empty(len(x))
+        r[order] = np.arange(len(x))
+        values, inverse = np.unique(x, return_inverse=True)
+        return (np.bincount(inverse, r) / np.bincount(inverse))[inverse]
+    return float(np.corrcoef(ranks(a), ranks(b))[0, 1])
+
+
+def _inside_disc(shape, ortho_scale=2.4, shrink=0.97):
+    size = shape[0]
+    centres = (np.arange(size) + 0.5 - size / 2) / size * ortho_scale
+    return centres[None, :] ** 2 + centres[:, None] ** 2 < shrink ** 2
+
+
+@pytest.mark.parametrize("style", ["light_sketch", "lightly_shaded", "smudged", "toon"])
+def test_blurred_drawing_follows_the_enhanced_shade(lit_sphere, tmp_path, style):
+    """Tone: at the stroke scale the drawing's tone rises with C(N.L): the strokes draw the
+    shading, not noise over it."""
+    from charcoal.charcoal_addon import api
+
+    scene, obj, sun = lit_sphere
+    scene.render.resolution_x = scene.render.resolution_y = 256  # room for many stroke-sized blocks
+    mat = api.apply([obj], preset=style, light="sun", sun=sun.name)
+    api.configure(mat, stage="enhanced")
+    enhanced = render(tmp_path, f"enhanced_{style}", scene)
+    api.configure(mat, stage="final")
+    final = render(tmp_path, f"final_{style}", scene, samples=2)
+    inside = _inside_disc(final.shape, shrink=0.9)
+    blocks = block_means(np.where(inside, final, np.nan), 16)
+    target = block_means(np.where(inside, enhanced, np.nan), 16)
+    keep = np.isfinite(blocks) & np.isfinite(target)
+    assert _spearman(target[keep], blocks[keep]) >= 0.95
+
+
+def _mark_width(image: np.ndarray) -> float:
+    """The typical size of the marks: the lag (pixels) where the autocorrelation of the
+    charcoal mask falls to a half, averaged over the two image axes."""
+    dark = (image < 0.6).astype(float)
+    a = dark - dark.mean()
+    var = (a * a).mean()
+    widths = []
+    for axis in (0, 1):
+        for lag in range(1, 40):
+            if (a * np.roll(a, lag, axis=axis)).mean() / var < 0.5:
+                widths.append(lag)
+                break
+    return float(np.mean(widths))
+
+
+def test_strokes_keep_their_width_on_screen_when_the_camera_zooms(bpy_module, tmp_path):
+    """Zoom: 2x closer, the strokes stay on the surface yet keep their width within 1.5x."""
+    from charcoal.charcoal_addon import api, scene_setup
+
+    scene = scene_setup.empty_scene()
+    bpy = bpy_module
+    bpy.ops.mesh.primitive_plane_add(size=20.0, rotation=(math.radians(90), 0.0, 0.0))
+    plane = bpy.context.active_object
+    camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
+    scene.collection.objects.link(camera)
+    scene.camera = camera
+    camera.location = (0.0, -8.0, 0.0)
+    camera.rotation_euler = (math.radians(90), 0.0, 0.0)
+    scene.render.resolution_x = scene.render.resolution_y = SIZE
+    scene_setup.paper_world(scene)
+    bpy.context.view_layer.update()
+    # A flat mid tone over the whole plane (headlight N.L = 1, so the enhanced shade = gamma of 1):
+    # use the curve operator to pin the tone at 0.45.
+    api.apply([plane], light="headlight", operator="curve", curve=((0.0, 0.45), (1.0, 0.45)), paper_light=1.0,
+              hatching=0.0)
+    far = render(tmp_path, "far", scene)
+    camera.location = (0.0, -4.0, 0.0)
+    bpy.context.view_layer.update()
+    near = render(tmp_path, "near", scene)
+    ratio = _mark_width(near) / _mark_width(far)
+    assert 1 / 1.5 <= ratio <= 1.5, ratio
+    # ... and the strokes are on the surface: without the octave blend they would double.
+    assert _mark_width(far) >= 1.5
