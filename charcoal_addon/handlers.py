@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import bpy
 
-from ..node_groups.charcoal_material import IMAGE_NODE
+from ..node_groups.charcoal_material import IMAGE_NODE, STROKE_IMAGE_NODES
 from . import images, material as charcoal_material
 
 
@@ -16,12 +16,13 @@ def repair_images(*_):
         if mat.library is not None or not charcoal_material.is_charcoal(mat) or mat.node_tree is None:
             continue
         settings = charcoal_material.settings_of(mat)
-        node = mat.node_tree.nodes.get(IMAGE_NODE)
-        if node is None:
-            continue
-        image = node.image
-        if image is None or not (image.packed_file or image.has_data or images.file_ok(image)):
-            node.image = images.load_texture(settings.texture_spec())
+        for name in (IMAGE_NODE, *STROKE_IMAGE_NODES):
+            node = mat.node_tree.nodes.get(name)
+            if node is None:
+                continue
+            image = node.image
+            if image is None or not (image.packed_file or image.has_data or images.file_ok(image)):
+                node.image = images.load_texture(settings.texture_spec())
 
 
 def register():

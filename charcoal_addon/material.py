@@ -34,7 +34,12 @@ def is_charcoal(material) -> bool:
 
 def stored(material) -> dict:
     """The material's stored record: every setting that does not animate (one home each)."""
-    return json.loads(material[SETTINGS_KEY])
+    data = json.loads(material[SETTINGS_KEY])
+    if "grain_mode" not in data:
+        # A record from before the strokes mode (v0.1): keep the look it was made with, the
+        # paper's CET lookup with N.L clamped (no reflected light).
+        data.update(grain_mode="paper", reflected_light=0.0)
+    return data
 
 
 def _live(material, row, stored_values):

@@ -107,7 +107,7 @@ def test_malformed_settings_dicts_are_value_errors(data):
 
 
 def test_pinning_fixes_the_texture_operator():
-    pinned = CharcoalSettings(gamma=3.0).with_pinned_texture()
+    pinned = CharcoalSettings(gamma=3.0, grain_mode="paper").with_pinned_texture()
     assert pinned.texture_operator == {"kind": "gamma", "gamma": 3.0}
     assert pinned.updated(gamma=1.5).texture_spec().operator.gamma == 3.0  # the image stays
 

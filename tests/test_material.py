@@ -13,6 +13,32 @@ from scenes import (
     sun_rotation_towards,
 )
 
+# These tests hold the paper's own pipeline (Figure 2's stages, the CET lookup, smudge): the
+# exact-lookup grain mode with the v0.1 defaults (headlight, gamma 2.5, 2 px per texel), unless
+# a test says otherwise. The default strokes mode has its own tests (test_strokes.py).
+PAPER_MODE = dict(grain_mode="paper", light="headlight", gamma=2.5, grain_scale=2.0, reflected_light=0.0)
+
+
+@pytest.fixture(autouse=True)
+def paper_mode(monkeypatch):
+    from charcoal.charcoal_addon import api
+
+    apply = api.apply
+
+    def apply_paper_mode(objects=None, settings=None, **changes):
+        if settings is None and "preset" not in changes:
+            changes = {**PAPER_MODE, **changes}
+        return apply(objects, settings, **changes)
+
+    monkeypatch.setattr(api, "apply", apply_paper_mode)
+
+
+def paper_settings(**changes):
+    from charcoal.charcoal_addon import api
+
+    return api.CharcoalSettings(**{**PAPER_MODE, **changes})
+
+
 SIZE, ORTHO = 96, 2.4
 
 pytestmark = pytest.mark.blender
@@ -40,7 +66,7 @@ def test_enhanced_stage_is_the_operator_of_n_dot_l(sphere, tmp_path, changes):
     from charcoal.charcoal_addon import api
 
     scene, obj = sphere
-    settings = api.CharcoalSettings(stage="enhanced", **changes)
+    settings = paper_settings(stage="enhanced", **changes)
     api.apply([obj], settings)
     image = render(tmp_path, "enhanced", scene)
     shade, radius = n_dot_l()

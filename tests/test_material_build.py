@@ -43,7 +43,7 @@ def test_apply_twice_changes_nothing(bpy_module, cube):
 def test_parameter_changes_never_relink(bpy_module, cube):
     from charcoal.charcoal_addon import api
 
-    mat = api.apply([cube])
+    mat = api.apply([cube], grain_mode="paper")
     state = tree_state(mat.node_tree)
     image = mat.node_tree.nodes["Grain Texture"].image
     for changes in ({"gamma": 3.7}, {"density": 2.0}, {"smudge": 0.6}, {"grain_scale": 3.0}, {"stroke_angle": 10.0},
@@ -58,6 +58,24 @@ def test_parameter_changes_never_relink(bpy_module, cube):
     curve = nodes["Operator Curve"].mapping
     assert [c for p in curve.curves[0].points for c in p.location] == pytest.approx([0, 0, 0.5, 0.1, 1, 1])
     assert curve.evaluate(curve.curves[0], 0.25) == pytest.approx(0.05, abs=1e-3)  # straight segments
+
+
+def test_stroke_parameter_changes_never_relink(bpy_module, cube):
+    """The strokes mode too: its settings are socket values or an image swap, no recompile."""
+    from charcoal.charcoal_addon import api
+
+    mat = api.apply([cube])
+    state = tree_state(mat.node_tree)
+    image = mat.node_tree.nodes["Strokes Near"].image
+    for changes in ({"gamma": 3.7}, {"paper_light": 0.5}, {"darkest": 0.25}, {"hatching": 0.1},
+                    {"softness": 0.1}, {"smudge_depth": 0.6}, {"reflected_light": 0.5}, {"smudge": 0.6},
+                    {"grain_scale": 3.0}, {"stroke_angle": 10.0}, {"stage": "enhanced"}, {"stroke_density": 3.0}):
+        api.configure(mat, **changes)
+        assert tree_state(mat.node_tree) == state, changes
+    nodes = mat.node_tree.nodes
+    assert nodes["Charcoal Strokes"].inputs["Paper Light"].default_value == pytest.approx(0.5)
+    assert nodes["Reflected Light"].inputs[1].default_value == pytest.approx(-0.5)
+    assert nodes["Strokes Near"].image != image and nodes["Strokes Far"].image == nodes["Strokes Near"].image
 
 
 def test_light_and_grain_space_rebuild_the_tree(bpy_module, cube):

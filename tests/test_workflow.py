@@ -223,19 +223,20 @@ def test_saved_file_renders_identically_without_the_addon(addon, tmp_path):
     assert here.max() - here.min() > 0.2  # a drawing, not an empty frame
 
 
-def test_load_handler_repairs_a_lost_texture(addon, tmp_path):
+@pytest.mark.parametrize("mode, image_node", [("paper", "Grain Texture"), ("strokes", "Strokes Near")])
+def test_load_handler_repairs_a_lost_texture(addon, tmp_path, mode, image_node):
     from charcoal.charcoal_addon import api
 
     bpy = addon
-    mat = api.apply([bpy.data.objects["Cube"]])
+    mat = api.apply([bpy.data.objects["Cube"]], grain_mode=mode)
     name = mat.name
-    image = mat.node_tree.nodes["Grain Texture"].image
+    image = mat.node_tree.nodes[image_node].image
     image.unpack(method="REMOVE")  # as if saved unpacked and the cache was cleared
     image.filepath = str(tmp_path / "gone.png")
     blend = tmp_path / "lost.blend"
     bpy.ops.wm.save_as_mainfile(filepath=str(blend))
     bpy.ops.wm.open_mainfile(filepath=str(blend))
-    node = bpy.data.materials[name].node_tree.nodes["Grain Texture"]
+    node = bpy.data.materials[name].node_tree.nodes[image_node]
     assert node.image is not None and (node.image.packed_file or node.image.has_data)
 
 
