@@ -17,7 +17,7 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import camera, colour, compat, material as charcoal_material, paper as charcoal_paper
+from .engine import camera, colour, compat, material as charcoal_material, paper as charcoal_paper, simplify
 from .engine.messages import CharcoalError, info, warn
 
 __all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
@@ -75,7 +75,8 @@ def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> 
         # A shared material has one plane: the first object's (apply_each() for one each).
         bpy.context.view_layer.update()  # scripts may have moved things since the last update
         plane, scale = camera.object_grain_plane(scene, meshes[0])
-        settings = settings.updated(object_plane=plane, object_scale=scale)
+        zoom = camera.pixels_per_unit(scene, meshes[0].matrix_world.translation)
+        settings = settings.updated(object_plane=plane, object_scale=scale, zoom_reference=zoom)
     return settings
 
 
@@ -110,6 +111,7 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     charcoal_material.set_settings(mat, chosen, scene)
     for obj in meshes:
         _assign(obj, mat)
+        simplify.update(obj, chosen.simplify, chosen.simplify_iterations)
     message = colour.use_display_values(scene)
     if message:
         info(message)
