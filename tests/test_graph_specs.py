@@ -115,6 +115,6 @@ def test_pinning_fixes_the_texture_operator():
 def test_settings_round_trip_and_presets():
     for preset in PRESETS.values():
         assert CharcoalSettings.from_dict(preset.to_dict()) == preset
-    s = CharcoalSettings(texture_operator={"kind": "gamma", "gamma": 3.0}, operator="curve")
+    s = CharcoalSettings(texture_operator={"kind": "gamma", "gamma": 3.0}, operator="curve", grain_mode="paper")
     assert s.texture_spec().operator.gamma == 3.0  # the paper's section 5: texture and model differ
-    assert CharcoalSettings(operator="step").texture_spec().operator.kind == "gamma"
+    assert CharcoalSettings(operator="step", grain_mode="paper").texture_spec().operator.kind == "gamma"
