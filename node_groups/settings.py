@@ -3,17 +3,17 @@
 A `CharcoalSettings` is a plain value (presets, scripts, the CLI all make one). It maps onto
 the material's graph in two ways: `socket_values()` gives every socket value (changing those
 never relinks nodes, so the shader is not recompiled) and `texture_spec()` names the CET
-image (a new density or texture operator only swaps the image). Only `light` and
-`grain_space` change the graph's structure (`structure()`).
+image (a new density or texture operator only swaps the image). Only `light`, `grain_space`
+and `grain_mode` change the graph's structure (`structure()`).
 """
 
 from __future__ import annotations
 
 from dataclasses import asdict, fields, replace
 
-from ..textures import CETSpec, Gamma, Operator, PiecewiseLinear, Step, operator_from_dict
-from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, table_fields
-from .settings_table import GRAIN_SPACES, LIGHTS, OPERATORS, STAGES  # noqa: F401 (their names, here too)
+from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
+from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, ZOOM_NODE, table_fields
+from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
 TEXTURE_SIZE = 512
@@ -73,8 +73,18 @@ class CharcoalSettings:
         return {"gamma": lambda: Gamma(self.gamma), "curve": lambda: PiecewiseLinear(self.curve),
                 "step": lambda: Step(self.levels)}[self.operator]()
 
-    def texture_spec(self) -> CETSpec:
-        """The CET this material samples."""
+    def texture_spec(self):
+        """The texture this material samples: a StrokeSpec, or the paper's CETSpec."""
+        if self.grain_mode == "strokes":
+            # The construction's C(U) is the identity here: the model's C already sets the tone
+            # that the thresholds are compared with, and applying it to both would cancel it
+            # (coverage 1 - C^-1(C(N.L)) = 1 - N.L, a gamma slider that does nothing).
+            return StrokeSpec(Identity(), self.stroke_density, TEXTURE_SIZE, TEXTURE_SIZE, self.mark_length,
+                              self.mark_width, seed=self.seed)
+        return self.cet_spec()
+
+    def cet_spec(self) -> CETSpec:
+        """The paper's CET for these settings (the texture of grain mode 'paper')."""
         if self.texture_operator is not None:
             op = operator_from_dict(self.texture_operator)
         elif self.operator == "step":
@@ -88,32 +98,37 @@ class CharcoalSettings:
         the model's operator (a slider, a keyframe) move socket values only, never the image."""
         if self.texture_operator is not None:
             return self
-        return self.updated(texture_operator=self.texture_spec().operator.to_dict())
+        return self.updated(texture_operator=self.cet_spec().operator.to_dict())
 
     def structure(self) -> tuple:
         """The settings that decide which nodes exist and how they link."""
-        return (self.light, self.grain_space)
+        return (self.light, self.grain_space, self.grain_mode)
 
     def socket_values(self) -> dict:
         """{(node name, input socket): value} for every value the settings set in the graph
         (animatable ones included: the value their driver gives)."""
         values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
-                  for row in MATERIAL if row.socket}
+                  for row in MATERIAL if row.socket and (row.node != STROKES_NODE or self.grain_mode == "strokes")}
         spec = self.texture_spec()
         values[(ENHANCE_NODE, "Texture Width")] = float(spec.width)
         values[(ENHANCE_NODE, "Texture Height")] = float(spec.height)
         if self.grain_space == "object":
             values[(MAPPING_NODE, "Rotation")] = self.object_plane
             values[(MAPPING_NODE, "Scale")] = self.object_scale
+            if self.grain_mode == "strokes":
+                values[(ZOOM_NODE, "Value")] = self.zoom_reference
         elif self.grain_space == "uv":
             values[(MAPPING_NODE, "Scale")] = (self.uv_scale, self.uv_scale, 1.0)
         return values
 
 
 PRESETS = {
-    # The paper's styles (Figures 6 and 7): see README for which figure each follows.
-    "light_sketch": CharcoalSettings(gamma=3.5, density=0.5, smudge=0.0),  # closure: left teapot
-    "lightly_shaded": CharcoalSettings(gamma=2.0, density=1.0, smudge=0.35),  # missile, pig
-    "smudged": CharcoalSettings(gamma=2.2, density=1.2, smudge=1.0),  # bunny, venus
-    "toon": CharcoalSettings(operator="step", levels=2, density=1.0, smudge=1.0),  # section 6
+    # Strokes (the default grain): each style keeps the lights as bare paper.
+    # The paper's left teapot: low density, high contrast, no smudge; lit silhouettes dissolve.
+    "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.55, hatching=0.0, darkest=0.2, stroke_density=2.2,
+                                     smudge=0.0),
+    "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.7, hatching=0.4, smudge=0.25),  # missile, pig
+    # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus).
+    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=1.0),
+    "toon": CharcoalSettings(operator="step", levels=2, paper_light=0.9, hatching=0.3, smudge=0.5),  # section 6
 }

@@ -15,7 +15,9 @@ from ..textures import validate
 from ..textures import PiecewiseLinear, Step, operator_from_dict
 
 OPERATORS = ("gamma", "curve", "step")
-LIGHTS = ("headlight", "sun", "scene")
+LIGHTS = ("key", "headlight", "sun", "scene")
+GRAIN_MODES = ("strokes", "paper")
+SIMPLIFY = ("auto", "on", "off")
 GRAIN_SPACES = ("object", "uv", "screen")
 STAGES = ("final", "shade", "enhanced", "grain")
 
@@ -24,6 +26,9 @@ STAGES = ("final", "shade", "enhanced", "grain")
 ENHANCE_NODE = "Charcoal Enhance"
 SMUDGE_NODE = "Charcoal Smudge"
 MAPPING_NODE = "Grain Mapping"
+STROKES_NODE = "Charcoal Strokes"
+REFLECTED_NODE = "Reflected Light"
+ZOOM_NODE = "Zoom Octave"
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
@@ -131,7 +136,7 @@ MATERIAL = (
     Setting("operator", "choice", "gamma", choices=OPERATORS, node=ENHANCE_NODE, socket="Operator",
             flag="--operator", help="contrast enhancement operator C of the model: gamma x^gamma, curve "
             "(piecewise-linear points), step (levels + 1 tones)", section="Contrast Enhancement", label="Operator"),
-    Setting("gamma", "float", 2.5, hard=(0.01, 20.0), soft=(0.1, 8.0), animates=True, node=ENHANCE_NODE,
+    Setting("gamma", "float", 1.8, hard=(0.01, 20.0), soft=(0.1, 8.0), animates=True, node=ENHANCE_NODE,
             socket="Gamma", flag="--gamma", help="the gamma operator's exponent (> 1 enhances contrast)",
             section="Contrast Enhancement", label="Gamma"),
     Setting("curve", "curve", ((0.0, 0.0), (0.35, 0.08), (0.75, 0.55), (1.0, 1.0)),
@@ -142,6 +147,35 @@ MATERIAL = (
             label="Levels"),
     Setting("texture_operator", "operator", None,
             help="the CET's operator as a dict, fixed when applied (default: the model's; gamma 2.5 for a step)"),
+    Setting("grain_mode", "choice", "strokes", choices=GRAIN_MODES, flag="--grain-mode",
+            help="strokes: nested charcoal strokes (coherent, bare-paper lights); paper: the paper's exact CET "
+            "lookup at (u, v = C(N.L))", section="Grain", label="Grain Mode"),
+    Setting("stroke_density", "float", 2.5, hard=(0.05, 16.0), soft=(0.5, 6.0), unit="coverage",
+            flag="--stroke-density", help="strokes: how many times the strokes cover the texture",
+            section="Strokes", label="Stroke Density"),
+    Setting("mark_length", "float", 18.0, hard=(2.0, 128.0), soft=(4.0, 64.0), unit="texels", flag="--mark-length",
+            help="strokes: mean stroke length", section="Strokes", label="Mark Length"),
+    Setting("mark_width", "float", 2.6, hard=(0.5, 32.0), soft=(0.5, 8.0), unit="texels", flag="--mark-width",
+            help="strokes: mean stroke width", section="Strokes", label="Mark Width"),
+    Setting("paper_light", "float", 0.7, hard=(0.05, 1.0), animates=True, node=STROKES_NODE, socket="Paper Light",
+            flag="--paper-light", help="strokes: enhanced shade above which the paper is left bare",
+            section="Strokes", label="Paper Light"),
+    Setting("darkest", "float", 0.13, hard=(0.0, 0.9), animates=True, node=STROKES_NODE, socket="Darkest",
+            flag="--darkest", help="strokes: tone of the heaviest charcoal (matte, never black)",
+            section="Strokes", label="Darkest"),
+    Setting("hatching", "float", 0.5, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Hatching",
+            flag="--hatching", help="strokes: cross-hatching in the darks", section="Strokes", label="Hatching"),
+    Setting("softness", "float", 0.06, hard=(0.005, 0.5), animates=True, node=STROKES_NODE, socket="Softness",
+            help="strokes: tone range over which a mark's edge fades in", section="Strokes", label="Softness"),
+    Setting("smudge_depth", "float", 0.3, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Smudge Depth",
+            help="strokes: how far smudging darkens by the enhanced shade", section="Strokes", label="Smudge Depth"),
+    Setting("simplify", "choice", "auto", choices=SIMPLIFY, flag="--simplify",
+            help="blur the shading normal over the mesh (a Geometry Nodes modifier) so small bumps stop breaking "
+            "the strokes; auto: on for dense meshes", section="Strokes", label="Simplify"),
+    Setting("simplify_iterations", "int", 12, hard=(1, 200), soft=(1, 50), help="blur passes of simplify",
+            section="Strokes", label="Simplify Passes"),
+    Setting("zoom_reference", "float", 100.0, hard=(1e-6, 1e9), unit="px/unit",
+            help="object space: pixels per world unit when applied (strokes keep their width as the camera zooms)"),
     Setting("density", "float", 1.0, hard=(0.0, 16.0), soft=(0.0, 4.0), unit="grains/texel", flag="--density",
             help="grains per CET texel: softer charcoal is denser", section="Grain", label="Density"),
     Setting("grain_size", "float", 1.0, hard=(1.0, 16.0), unit="texels", help="grain diameter",
@@ -153,7 +187,7 @@ MATERIAL = (
             help="where the grain sticks: object (on the surface), uv, screen", section="Grain", label="Grain Space"),
     Setting("uv_map", "name", "", help="UV map of the uv grain space (empty: the active one)",
             section="Grain", label="UV Map"),
-    Setting("grain_scale", "float", 2.0, hard=(0.05, 64.0), soft=(0.5, 8.0), unit="px/texel", animates=True,
+    Setting("grain_scale", "float", 1.4, hard=(0.05, 64.0), soft=(0.5, 8.0), unit="px/texel", animates=True,
             node=ENHANCE_NODE, socket="Grain Scale", flag="--grain-scale", help="pixels per CET texel",
             section="Grain", label="Grain Scale"),
     Setting("stroke_angle", "float", 45.0, hard=(-360.0, 360.0), unit="degrees", animates=True, node=ENHANCE_NODE,
@@ -173,8 +207,13 @@ MATERIAL = (
     Setting("smudge", "float", 0.0, hard=(0.0, 1.0), animates=True, node=SMUDGE_NODE, socket="Smudge",
             flag="--smudge", help="0 grainy strokes only .. 1 the paper's smudged look",
             section="Smudge and Light", label="Smudge"),
-    Setting("light", "choice", "headlight", choices=LIGHTS, flag="--light",
-            help="light at infinity of N.L: headlight (from the viewer), sun (a Sun object), scene (every light)",
+    Setting("reflected_light", "float", 0.2, hard=(0.0, 1.0), animates=True, node=REFLECTED_NODE,
+            socket="Value_001", expression="-v", flag="--reflected-light",
+            help="lift of the shadow's far side (0: the paper's clamped N.L)", section="Smudge and Light",
+            label="Reflected Light"),
+    Setting("light", "choice", "key", choices=LIGHTS, flag="--light",
+            help="light at infinity of N.L: key (a drawing's light, upper left, fixed to the view), headlight "
+            "(from the viewer), sun (a Sun object), scene (every light)",
             section="Smudge and Light", label="Light"),
     Setting("sun", "name", "", help="the Sun object of light sun", section="Smudge and Light", label="Sun"),
     Setting("stage", "choice", "final", choices=STAGES, node=SMUDGE_NODE, socket="Stage", flag="--stage",

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import bpy
 
-from ...node_groups.charcoal_material import IMAGE_NODE
+from ...node_groups.charcoal_material import IMAGE_NODE, STROKE_IMAGE_NODES
 from ..engine import images, material as charcoal_material
 
 
@@ -19,12 +19,13 @@ def after_load(*_):
         if charcoal_material.upgrade(mat, bpy.context.scene):
             continue  # rebuilt: its texture is loaded (or regenerated) already
         settings = charcoal_material.read_settings(mat)
-        node = mat.node_tree.nodes.get(IMAGE_NODE)
-        if node is None:
-            continue
-        image = node.image
-        if image is None or not (image.packed_file or image.has_data or images.file_ok(image)):
-            node.image = images.load_texture(settings.texture_spec())
+        for name in (IMAGE_NODE, *STROKE_IMAGE_NODES):
+            node = mat.node_tree.nodes.get(name)
+            if node is None:
+                continue
+            image = node.image
+            if image is None or not (image.packed_file or image.has_data or images.file_ok(image)):
+                node.image = images.load_texture(settings.texture_spec())
 
 
 def register():
