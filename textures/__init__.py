@@ -22,9 +22,11 @@ from .operators import (
 )
 from .paper import paper
 from .png import read_png16, write_png16
+from .sheet import PAPER_COLOURS, PAPER_TYPES, SheetSpec, sheet_relief, sheet_tooth
 
 __all__ = [
     "Operator", "Gamma", "PiecewiseLinear", "Step", "Identity", "OPERATOR_KINDS",
     "operator_from_dict", "cet", "paper", "CETSpec", "PaperSpec", "Bank", "BankEntry",
     "build_bank", "default_specs", "ensure_texture", "spec_from_dict", "read_png16", "write_png16",
+    "SheetSpec", "sheet_relief", "sheet_tooth", "PAPER_TYPES", "PAPER_COLOURS",
 ]

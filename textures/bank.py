@@ -119,7 +119,11 @@ def spec_from_dict(params: dict):
         return CETSpec(**params)
     if kind == "paper":
         return PaperSpec(**params)
-    raise ValueError(f"bank entry kind must be 'cet' or 'paper', got {kind!r}")
+    if kind == "sheet":
+        from .sheet import SheetSpec  # sheet.py imports the bank's key function
+
+        return SheetSpec(**params)
+    raise ValueError(f"bank entry kind must be 'cet', 'paper' or 'sheet', got {kind!r}")
 
 
 # The paper's Figure 3 operators times a range of grain densities (Figure 4), plus three paper

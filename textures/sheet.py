@@ -1,0 +1,165 @@
+"""The sheet: named drawing papers, their tooth (height) and their embossed relief.
+
+The construction stays the paper's (section 4.4: "embossing a noise texture and then compressing
+its range near the white region"), with parameters that give real papers. Each paper type is a
+height field (band-limited periodic noise, a coarser octave for charcoal paper, the faint
+parallel lines of laid paper) from which two tiles are made:
+
+- ``height``: the tooth, equalised to a uniform distribution in (0, 1), so that "charcoal sits
+  where the height exceeds 1 - darkness" deposits exactly the drawing's mean tone (the
+  compositor's tooth deposit, node_groups/sheet_compositor.py).
+- ``relief``: the embossed height (its directional derivative), in [0, 1], which the compositor
+  compresses near white as a shallow bump multiply.
+
+Both tile in both axes; row 0 is the bottom row (as the CET).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import validate
+from .paper import paper_height
+
+__all__ = ["PAPER_TYPES", "PAPER_COLOURS", "PaperType", "sheet_height", "sheet_tooth", "sheet_relief", "SheetSpec",
+           "paper_type", "paper_colour"]
+
+
+@dataclass(frozen=True)
+class PaperType:
+    """What makes one drawing paper: its tooth size, roughness and default settings."""
+
+    coarseness: float  # feature size of the fine tooth, pixels (Gaussian sigma)
+    coarse_octave: float  # weight of a second octave at 2.5 x the feature size (charcoal paper)
+    laid_lines: float  # amplitude of parallel lines (Ingres-type laid paper), in noise sigmas
+    laid_period: float  # pixels between two laid lines
+    depth: float  # default relief depth of the bump multiply
+    tooth: float  # default share of the charcoal caught by the tooth (0: a plain multiply)
+
+
+PAPER_TYPES = {
+    "smooth": PaperType(0.7, 0.0, 0.0, 0.0, depth=0.04, tooth=0.35),  # bristol
+    "medium": PaperType(1.0, 0.0, 0.0, 0.0, depth=0.07, tooth=0.6),  # ordinary drawing paper
+    "rough": PaperType(1.1, 0.7, 0.0, 0.0, depth=0.11, tooth=0.85),  # charcoal paper
+    "laid": PaperType(1.0, 0.0, 0.9, 5.0, depth=0.07, tooth=0.65),  # Ingres-type laid paper
+}
+
+# Display (sRGB) colours of the sheet: off-white, warm cream, and two toned papers for chalk.
+PAPER_COLOURS = {
+    "white": (0.975, 0.968, 0.948),
+    "cream": (0.955, 0.925, 0.845),
+    "grey": (0.60, 0.595, 0.575),
+    "blue_grey": (0.52, 0.57, 0.63),
+}
+
+
+def paper_type(name) -> PaperType:
+    """The PaperType of `name`; ValueError lists the known ones."""
+    if name not in PAPER_TYPES:
+        raise ValueError(f"paper_type must be one of {', '.join(PAPER_TYPES)}, got {name!r}")
+    return PAPER_TYPES[name]
+
+
+def paper_colour(name) -> tuple:
+    """The display RGB of a paper colour `name`; ValueError lists the known ones."""
+    if name not in PAPER_COLOURS:
+        raise ValueError(f"colour must be one of {', '.join(PAPER_COLOURS)}, got {name!r}")
+    return PAPER_COLOURS[name]
+
+
+def _check(width, height, kind, coarseness, seed) -> tuple:
+    width, height = validate.size("width", width), validate.size("height", height)
+    spec = paper_type(kind)
+    coarseness = spec.coarseness if coarseness is None else coarseness
+    # The coarse octave is 2.5 x wider: it must still fit the tile several times.
+    coarseness = validate.number("coarseness", coarseness, 0.5, min(width, height) / 20.0)
+    return width, height, spec, coarseness, validate.seed(seed)
+
+
+def sheet_height(width: int, height: int, kind: str = "medium", coarseness=None, seed: int = 0) -> np.ndarray:
+    """The paper's height field (float64, zero mean, unit variance), tiling in both axes.
+
+    kind        a PAPER_TYPES name; coarseness (pixels) overrides its tooth size
+    """
+    width, height, spec, coarseness, seed = _check(width, height, kind, coarseness, seed)
+    field = paper_height(width, height, coarseness, seed)
+    if spec.coarse_octave:
+        field = field + spec.coarse_octave * paper_height(width, height, 2.5 * coarseness, seed + 7919)
+    if spec.laid_lines:
+        # Parallel lines along u; a whole number of periods per tile keeps it seamless, and a
+        # slow wobble keeps them from looking ruled.
+        periods = max(1, round(height / spec.laid_period))
+        v = np.arange(height)[:, None] / height
+        u = np.arange(width)[None, :] / width
+        wobble = 0.15 * np.sin(2 * math.pi * (3 * u + 0.3 * seed))
+        field = field + spec.laid_lines * np.cos(2 * math.pi * (periods * v + wobble))
+    field = field - field.mean()
+    return field / (field.std() or 1.0)
+
+
+def sheet_tooth(width: int = 512, height: int = 512, kind: str = "medium", coarseness=None, seed: int = 0):
+    """The tooth: the height field equalised to uniform values in (0, 1), float32.
+
+    Uniform heights make the compositor's deposit h^((1 - d) / d) average exactly d: the
+    drawing's tones survive while light passages touch only the peaks."""
+    field = sheet_height(width, height, kind, coarseness, seed)
+    ranks = np.empty(field.size, dtype=np.float64)
+    ranks[np.argsort(field, axis=None, kind="stable")] = np.arange(field.size)
+    return ((ranks + 0.5) / field.size).reshape(field.shape).astype(np.float32)
+
+
+def sheet_relief(width: int = 512, height: int = 512, kind: str = "medium", coarseness=None, light_angle: float = 135.0,
+                 seed: int = 0) -> np.ndarray:
+    """The embossed height in [0, 1] (0.5 flat), float32: the paper's relief at full depth."""
+    light_angle = validate.number("light_angle", light_angle, -360.0, 360.0)
+    field = sheet_height(width, height, kind, coarseness, seed)
+    spectrum = np.fft.rfft2(field)
+    fy = np.fft.fftfreq(field.shape[0])[:, None]
+    fx = np.fft.rfftfreq(field.shape[1])[None, :]
+    theta = math.radians(light_angle)
+    spectrum *= 2j * math.pi * (fx * math.cos(theta) + fy * math.sin(theta))  # d/ds along the light
+    relief = np.fft.irfft2(spectrum, s=field.shape)
+    scale = np.percentile(np.abs(relief), 99.5) or 1.0
+    return (0.5 * (1.0 + np.clip(relief / scale, -1.0, 1.0))).astype(np.float32)
+
+
+@dataclass(frozen=True)
+class SheetSpec:
+    """One tile of a paper type for the texture bank: its `layer` is 'relief' or 'height'."""
+
+    paper_type: str = "medium"
+    layer: str = "relief"
+    coarseness: float | None = None
+    light_angle: float = 135.0
+    width: int = 512
+    height: int = 512
+    seed: int = 0
+    kind = "sheet"
+
+    def __post_init__(self):
+        if self.layer not in ("relief", "height"):
+            raise ValueError(f"layer must be 'relief' or 'height', got {self.layer!r}")
+        width, height, spec, coarseness, seed = _check(self.width, self.height, self.paper_type, self.coarseness,
+                                                       self.seed)
+        for name, value in (("width", width), ("height", height), ("coarseness", float(coarseness)), ("seed", seed),
+                            ("light_angle", validate.number("light_angle", self.light_angle, -360.0, 360.0))):
+            object.__setattr__(self, name, value)
+
+    def params(self) -> dict:
+        return {"kind": self.kind, "paper_type": self.paper_type, "layer": self.layer,
+                "coarseness": float(self.coarseness), "light_angle": float(self.light_angle), "width": self.width,
+                "height": self.height, "seed": self.seed}
+
+    @property
+    def name(self) -> str:
+        from .bank import _params_key  # the bank imports this module for spec_from_dict
+
+        return f"sheet_{self.paper_type}_{self.layer}_{_params_key(self.params())}"
+
+    def generate(self) -> np.ndarray:
+        if self.layer == "height":
+            return sheet_tooth(self.width, self.height, self.paper_type, self.coarseness, self.seed)
+        return sheet_relief(self.width, self.height, self.paper_type, self.coarseness, self.light_angle, self.seed)
