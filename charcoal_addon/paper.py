@@ -16,6 +16,7 @@ from ..node_groups.paper_compositor import PAPER_IMAGE_NODE, PAPER_NODE, PaperSe
 from . import compat, images
 from .messages import CharcoalError
 from .node_builder import ensure_group
+from .sheet import wire_passes
 
 SETTINGS_KEY = "charcoal_paper_settings"  # not "charcoal_paper": that is the PropertyGroup
 FRAME_IMAGE = "Charcoal Paper Frame"
@@ -55,11 +56,13 @@ def refresh_frame_image(scene) -> None:
     settings, node = settings_of(scene), paper_node(scene)
     if settings is None or node is None:
         return
-    tile = images.load_texture(settings.texture_spec())
-    frame = images.frame_sized(tile, *_frame_size(scene), name=FRAME_IMAGE)
-    group_image = node.node_tree.nodes[PAPER_IMAGE_NODE]
-    if group_image.image != frame:
-        group_image.image = frame
+    for image_node, spec in settings.image_specs().items():
+        tile = images.load_texture(spec)
+        name = FRAME_IMAGE if image_node == PAPER_IMAGE_NODE else f"Charcoal {image_node} Frame"
+        frame = images.frame_sized(tile, *_frame_size(scene), name=name)
+        group_image = node.node_tree.nodes[image_node]
+        if group_image.image != frame:
+            group_image.image = frame
 
 
 @bpy.app.handlers.persistent
@@ -99,10 +102,12 @@ def add(scene, settings: PaperSettings):
     for name, value in settings.socket_values().items():
         node.inputs[name].default_value = value
     scene[SETTINGS_KEY] = json.dumps(settings.to_dict())
-    image = images.load_texture(settings.texture_spec())
+    wire_passes(scene, tree, node)
     if compat.pick(compat.WRAP_TILES_PAST_IMAGE):
-        if group.nodes[PAPER_IMAGE_NODE].image != image:
-            group.nodes[PAPER_IMAGE_NODE].image = image
+        for image_node, spec in settings.image_specs().items():
+            image = images.load_texture(spec)
+            if group.nodes[image_node].image != image:
+                group.nodes[image_node].image = image
     else:
         refresh_frame_image(scene)
         ensure_handler()

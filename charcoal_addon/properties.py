@@ -149,7 +149,7 @@ def write_paper(scene, settings) -> None:
     try:
         props.enabled = settings is not None
         if settings is not None:
-            props.strength, props.coarseness, props.depth = settings.strength, settings.coarseness, settings.depth
+            props.strength, props.coarseness, props.depth = settings.strength, settings.feature_size, settings.relief_depth
     finally:
         _syncing = False
 

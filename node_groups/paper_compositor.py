@@ -1,4 +1,4 @@
-"""The compositor group "Charcoal Paper": the paper's 2D bump map on the rendered frame.
+"""The compositor group "Charcoal Paper": the sheet (tooth, chalk) and the paper's 2D bump map on the frame.
 
 "After rendering the textured model, we use the hardware accelerated alpha blending to bump map
 the paper texture on the rendered frame" (section 4.4). The relief image (an embossed noise,
@@ -16,62 +16,86 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 
-from ..textures import PaperSpec, validate
+from ..textures import validate
+from ..textures.sheet import SheetSpec, paper_colour, paper_type
 from .graph import Graph
+from .sheet_compositor import TOOTH_IMAGE_NODE, build_sheet, tiled
 
 PAPER_GROUP = "Charcoal Paper"
-PAPER_VERSION = 1
+PAPER_VERSION = 2  # 2: the sheet (tooth deposit, paper colour, chalk)
 PAPER_IMAGE_NODE = "Paper"
 PAPER_NODE = "Charcoal Paper"  # the group node in the scene's compositor
 
 
 def paper_spec():
-    g = Graph(PAPER_GROUP, "CompositorNodeTree", PAPER_VERSION, "Paper bump map on the frame")
+    g = Graph(PAPER_GROUP, "CompositorNodeTree", PAPER_VERSION, "The sheet on the frame: tooth, chalk, bump")
     image = g.input("Image", "COLOR", default=(1.0, 1.0, 1.0, 1.0), description="The rendered frame")
     strength = g.input("Strength", default=1.0, min=0.0, max=1.0, description="0 leaves the frame unchanged")
-    depth = g.input("Depth", default=0.25, min=0.0, max=1.0, description="How far the relief darkens white")
-    paper = g.add("CompositorNodeImage", PAPER_IMAGE_NODE, label="Paper relief (tile)")
-    # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
-    tiled = g.add("CompositorNodeTranslate", "Tile Paper", {"charcoal_wrap": True, "charcoal_nearest": True},
-                  "Tile at native pixels", Image=paper["Image"], X=0.0, Y=0.0)
-    relief = g.add("CompositorNodeRGBToBW", "Relief", Image=tiled["Image"])["Val"]
-    # Squaring the shadow keeps most of the sheet near white with darker pits of tooth, as
-    # paper looks, instead of a relief centred on mid grey (still in [1 - depth, 1]).
-    shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief, name="Shadow"), 2.0, name="Compress Near White")
-    amount = g.math("MULTIPLY", g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), strength, name="Bump Amount")
-    bump = g.math("SUBTRACT", 1.0, amount, name="Bump", label="Bump (display)")
-    bump_linear = g.srgb_to_linear(bump, "Bump")
-    out = g.multiply_colors(image, bump_linear, name="Emboss", label="Frame x bump")
-    g.output("Image", out, type="COLOR")
+    depth = g.input("Depth", default=0.07, min=0.0, max=1.0, description="How far the relief darkens white")
+    relief = tiled(g, PAPER_IMAGE_NODE, "Paper relief (tile)")
+    g.output("Image", build_sheet(g, image, strength, depth, relief), type="COLOR")
     return g.spec()
+
+
+def _srgb_to_linear(value: float) -> float:
+    return value / 12.92 if value < 0.04045 else ((value + 0.055) / 1.055) ** 2.4
 
 
 @dataclass(frozen=True)
 class PaperSettings:
-    """The paper of one scene."""
+    """The paper of one scene. None: the paper type's own value."""
 
-    strength: float = 1.0  # 0 .. 1
-    coarseness: float = 1.5  # feature size of the paper's tooth, in pixels
+    strength: float = 1.0  # 0 .. 1: 0 is no paper at all
+    paper_type: str = "medium"  # smooth (bristol), medium, rough (charcoal paper), laid (Ingres)
+    colour: str = "white"  # white (off-white), cream, grey, blue_grey (toned paper, for chalk)
+    coarseness: float | None = None  # feature size of the paper's tooth, in pixels
     light_angle: float = 135.0  # degrees: where the relief is lit from
-    depth: float = 0.2  # how far below white the relief reaches
+    depth: float | None = None  # how far below white the relief reaches
+    tooth: float | None = None  # 0 .. 1: how much of the charcoal (and chalk) the tooth catches
     tile: int = 512  # texels of the repeating tile (pixels on the frame)
     seed: int = 0
 
     def __post_init__(self):
         set_ = lambda k, v: object.__setattr__(self, k, v)  # noqa: E731 (frozen dataclass)
         set_("strength", validate.number("strength", self.strength, 0.0, 1.0))
-        set_("depth", validate.number("depth", self.depth, 0.0, 1.0))
+        paper_type(self.paper_type)
+        paper_colour(self.colour)
+        if self.depth is not None:
+            set_("depth", validate.number("depth", self.depth, 0.0, 1.0))
+        if self.tooth is not None:
+            set_("tooth", validate.number("tooth", self.tooth, 0.0, 1.0))
         set_("tile", validate.size("tile", self.tile))
         set_("seed", validate.seed(self.seed))
         self.texture_spec()  # validates coarseness and light angle against the tile
 
-    def texture_spec(self) -> PaperSpec:
+    @property
+    def relief_depth(self) -> float:
+        return paper_type(self.paper_type).depth if self.depth is None else self.depth
+
+    @property
+    def tooth_share(self) -> float:
+        return paper_type(self.paper_type).tooth if self.tooth is None else self.tooth
+
+    @property
+    def feature_size(self) -> float:
+        return self.texture_spec().coarseness
+
+    def texture_spec(self) -> SheetSpec:
         """The relief tile at full range (depth 1): the group scales it by `depth`."""
-        return PaperSpec(coarseness=self.coarseness, light_angle=self.light_angle, depth=1.0, width=self.tile,
-                         height=self.tile, seed=self.seed)
+        return SheetSpec(self.paper_type, "relief", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+
+    def tooth_spec(self) -> SheetSpec:
+        """The tooth (height) tile of the same sheet."""
+        return SheetSpec(self.paper_type, "height", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+
+    def image_specs(self) -> dict:
+        """Group image node name -> texture spec."""
+        return {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec()}
 
     def socket_values(self) -> dict:
-        return {"Strength": self.strength, "Depth": self.depth}
+        colour = tuple(_srgb_to_linear(c) for c in paper_colour(self.colour)) + (1.0,)
+        return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share,
+                "Paper Colour": colour}
 
     def to_dict(self) -> dict:
         return asdict(self)

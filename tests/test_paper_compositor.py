@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from charcoal.textures import PAPER_COLOURS
 from scenes import render, sphere_scene
 
 pytestmark = pytest.mark.blender
@@ -38,7 +39,8 @@ def test_white_background_becomes_paper_within_its_depth(drawing, tmp_path):
     assert plain[background].min() == 1.0 and plain[background].max() == 1.0  # flat white
     values = papered[background]
     assert values.std() > 0.02  # no longer flat
-    assert values.min() >= 1.0 - 0.25 - 0.5 / 255 and values.max() <= 1.0
+    white = min(PAPER_COLOURS["white"])  # the sheet is off-white
+    assert values.min() >= white * (1.0 - 0.25) - 0.5 / 255 and values.max() <= 1.0
     assert np.median(values) > 1.0 - 0.25 / 2  # compressed near white
 
 

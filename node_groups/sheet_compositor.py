@@ -1,0 +1,86 @@
+"""The sheet in the compositor: charcoal caught by the paper's tooth, chalk, and the bump.
+
+Per pixel of the rendered frame, in display values (the 'Standard' view transform):
+
+    d      = 1 - luminance                      darkness of the drawing
+    dep    = h ^ ((1 - d) / d)                  h: the tooth, uniform in (0, 1)
+    d_eff  = d + tooth x (dep - d)              charcoal where it is caught
+    c_eff  = c + tooth x (h ^ ((1 - c) / c) - c)  c: the material's charcoal_chalk AOV
+    sheet  = colour x bump x (1 - d_eff), then mixed towards white by c_eff
+    out    = mix(frame, sheet, strength)
+
+With h uniform, mean(h^p) = 1 / (p + 1) = d: the deposit keeps the drawing's mean tone, while a
+light passage (d small, p large) darkens only the peaks of the tooth and leaves its valleys
+white, and a dark one (p small) fills the valleys too. The same tooth runs through figure and
+background, so the strokes break on it. Chalk is laid the same way, on the peaks. The bump is
+the paper's section 4.4 relief, 1 - depth x (1 - relief)^2. strength 0 returns the frame as it
+came (a Mix at factor 0), bit for bit.
+"""
+
+from __future__ import annotations
+
+from .graph import Graph
+
+TOOTH_IMAGE_NODE = "Tooth"
+EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
+
+
+def linear_to_srgb(g: Graph, linear, prefix: str):
+    """The sRGB transfer function (exact, piecewise) from Math nodes."""
+    low = g.math("MULTIPLY", linear, 12.92, name=f"{prefix} Display Low")
+    high = g.math("SUBTRACT", g.math("MULTIPLY", g.math("POWER", linear, 1.0 / 2.4, name=f"{prefix} Root"), 1.055,
+                                     name=f"{prefix} Scale Up"), 0.055, name=f"{prefix} Display High")
+    is_low = g.math("LESS_THAN", linear, 0.0031308, name=f"{prefix} Is Dark")
+    return g.math("MULTIPLY_ADD", is_low, g.math("SUBTRACT", low, high, name=f"{prefix} Low Minus High"), high,
+                  name=f"{prefix} Display")
+
+
+def clamp01(g: Graph, value, name: str):
+    """value clamped to [0, 1] by Math nodes (4.x compositors have no Clamp node)."""
+    return g.math("MAXIMUM", g.math("MINIMUM", value, 1.0, name=f"{name} Top"), 0.0, name=name)
+
+
+def tiled(g: Graph, node_name: str, label: str):
+    """An image tiled over the frame at its native pixels; returns its grey value."""
+    image = g.add("CompositorNodeImage", node_name, label=label)
+    # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
+    tile = g.add("CompositorNodeTranslate", f"Tile {node_name}", {"charcoal_wrap": True, "charcoal_nearest": True},
+                 "Tile at native pixels", Image=image["Image"], X=0.0, Y=0.0)
+    return g.add("CompositorNodeRGBToBW", f"{node_name} Grey", Image=tile["Image"])["Val"]
+
+
+def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
+    """amount + tooth x (h^((1 - amount) / amount) - amount): `amount` caught by the tooth."""
+    exponent = g.math("DIVIDE", g.math("SUBTRACT", 1.0, amount, name=f"{prefix} Left"),
+                      g.math("MAXIMUM", amount, EPSILON, name=f"{prefix} Floor"), name=f"{prefix} Exponent")
+    deposit = g.math("POWER", tooth_height, exponent, name=f"{prefix} Deposit", label="On the tooth")
+    return g.math("MULTIPLY_ADD", tooth, g.math("SUBTRACT", deposit, amount, name=f"{prefix} Change"), amount,
+                  name=f"{prefix} Caught")
+
+
+def build_sheet(g: Graph, image, strength, depth, relief_grey):
+    """The sheet's nodes in `g` after the relief: returns the frame output."""
+    tooth = g.input("Tooth", default=0.6, min=0.0, max=1.0, description="How much of the charcoal the tooth catches")
+    colour = g.input("Paper Colour", "COLOR", default=(1.0, 1.0, 1.0, 1.0), description="The sheet (scene linear)")
+    chalk = g.input("Chalk", default=0.0, min=0.0, max=1.0, description="White chalk (the charcoal_chalk AOV)")
+    # Into [0.002, 0.998]: a texel at exactly 1 (8-bit frame images on 4.2) would catch
+    # charcoal and chalk even where there is none.
+    height = g.math("MULTIPLY_ADD", tiled(g, TOOTH_IMAGE_NODE, "Paper tooth (height tile)"), 0.996, 0.002,
+                    name="Tooth Inside")
+
+    luminance = g.add("CompositorNodeRGBToBW", "Luminance", Image=image)["Val"]
+    display = linear_to_srgb(g, clamp01(g, luminance, "Clamp Luminance"), "Frame")
+    darkness = g.math("SUBTRACT", 1.0, display, name="Darkness")
+    charcoal = caught(g, darkness, height, tooth, "Charcoal")
+    chalk_on = caught(g, clamp01(g, chalk, "Clamp Chalk"), height, tooth, "Chalk")
+
+    shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief_grey, name="Shadow"), 2.0, name="Compress Near White")
+    bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")
+    grey = g.math("MULTIPLY", bump, g.math("SUBTRACT", 1.0, charcoal, name="Lightness"), name="Sheet Grey")
+    sheet = g.multiply_colors(colour, g.srgb_to_linear(grey, "Sheet"), name="On The Paper")
+    chalked = g.add("ShaderNodeMix", "Chalk Over", {"data_type": "RGBA", "blend_type": "MIX", "clamp_result": False,
+                                                    "clamp_factor": True}, "Chalk over the paper",
+                    Factor_Float=chalk_on, A_Color=sheet, B_Color=(1.0, 1.0, 1.0, 1.0))["Result_Color"]
+    return g.add("ShaderNodeMix", "Strength Mix", {"data_type": "RGBA", "blend_type": "MIX", "clamp_result": False,
+                                                   "clamp_factor": True}, "Frame .. sheet",
+                 Factor_Float=strength, A_Color=image, B_Color=chalked)["Result_Color"]

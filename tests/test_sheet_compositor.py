@@ -1,0 +1,123 @@
+"""The sheet on the frame: charcoal caught by the tooth, toned paper, chalk, the AOVs."""
+
+import numpy as np
+import pytest
+
+from scenes import render, sphere_scene, sun_rotation_towards
+
+pytestmark = pytest.mark.blender
+
+SIZE, ORTHO = 128, 3.0
+
+
+def _lit_sphere(bpy):
+    from charcoal.charcoal_addon import api
+
+    scene, sphere = sphere_scene(SIZE, ORTHO, segments=64, rings=32)
+    bpy.ops.object.light_add(type="SUN")
+    sun = bpy.context.active_object
+    sun.rotation_euler = sun_rotation_towards((-1.0, 1.0, 1.2))
+    api.apply([sphere], preset="lightly_shaded", light="sun", sun=sun.name)
+    return scene, sphere
+
+
+def tooth_on_frame(settings, width, height):
+    """The tooth tile where the compositor puts it: centred on the frame, row 0 at the top."""
+    tile = settings.tooth_spec().generate()
+    th, tw = tile.shape
+    rows = (np.arange(height) - height // 2 + th // 2) % th
+    cols = (np.arange(width) - width // 2 + tw // 2) % tw
+    return tile[rows[:, None], cols[None, :]][::-1]
+
+
+def test_charcoal_is_caught_by_the_tooth_in_the_mid_tones(bpy_module, tmp_path):
+    from charcoal.charcoal_addon import api
+
+    scene, _ = _lit_sphere(bpy_module)
+    plain = render(tmp_path, "plain", scene)
+    settings = api.add_paper(scene)
+    papered = render(tmp_path, "papered", scene)
+    mid = (plain > 0.3) & (plain < 0.7)
+    assert mid.sum() > 1000
+    change = papered - plain
+    assert change[mid].std() >= 0.06
+    height = tooth_on_frame(settings, SIZE, SIZE)
+    # Peaks of the tooth take the charcoal: the higher the tooth, the darker the change.
+    assert np.corrcoef(change[mid], -height[mid])[0, 1] >= 0.3
+    assert abs(change[mid].mean()) < 0.08  # the drawing's tones survive
+    api.add_paper(scene, tooth=0.0)
+    assert render(tmp_path, "plain_tooth", scene)[mid].std() < papered[mid].std()
+
+
+def test_toned_paper_keeps_its_colour_where_nothing_is_drawn(bpy_module, tmp_path):
+    from charcoal.charcoal_addon import api
+    from charcoal.textures import PAPER_COLOURS
+
+    scene, sphere = sphere_scene(64, ORTHO)
+    bpy_module.data.objects.remove(sphere)
+    scene.view_settings.view_transform = "Standard"  # as api.apply sets it: display values
+    api.add_paper(scene, colour="blue_grey", depth=0.0)
+    path = api.render(tmp_path / "toned.png", scene=scene, samples=1)
+    image = bpy_module.data.images.load(str(path))
+    pixels = np.empty(64 * 64 * 4, dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    rgb = pixels.reshape(-1, 4)[:, :3]
+    assert np.abs(rgb - np.array(PAPER_COLOURS["blue_grey"])).max() <= 1.0 / 255
+
+
+def _chalk_material(bpy, value):
+    """A tiny hand-made material: grey Emission, and the charcoal_chalk AOV at `value`."""
+    from charcoal.charcoal_addon import compat
+
+    material = bpy.data.materials.new(f"chalk {value}")
+    compat.ensure_material_nodes(material)
+    nodes, links = material.node_tree.nodes, material.node_tree.links
+    nodes.clear()
+    emission = nodes.new("ShaderNodeEmission")
+    emission.inputs["Color"].default_value = (0.2, 0.2, 0.2, 1.0)
+    links.new(emission.outputs[0], nodes.new("ShaderNodeOutputMaterial").inputs["Surface"])
+    aov = nodes.new("ShaderNodeOutputAOV")
+    aov.aov_name = "charcoal_chalk"
+    aov.inputs["Value"].default_value = value
+    return material
+
+
+def test_white_chalk_on_toned_paper_is_caught_by_the_peaks(bpy_module, tmp_path):
+    from charcoal.charcoal_addon import api
+
+    scene, sphere = sphere_scene(SIZE, ORTHO, segments=64, rings=32)
+    scene.view_settings.view_transform = "Standard"
+    sphere.data.materials.append(_chalk_material(bpy_module, 0.0))
+    settings = api.add_paper(scene, colour="grey")
+    assert "charcoal_chalk" in [a.name for a in bpy_module.context.view_layer.aovs]
+    without = render(tmp_path, "no_chalk", scene)
+    sphere.data.materials[0] = _chalk_material(bpy_module, 0.4)
+    chalked = render(tmp_path, "chalk", scene)
+    inside = np.hypot(*np.meshgrid(np.arange(SIZE) - SIZE / 2 + 0.5, np.arange(SIZE) - SIZE / 2 + 0.5)) < SIZE / 4
+    outside = np.hypot(*np.meshgrid(np.arange(SIZE) - SIZE / 2 + 0.5, np.arange(SIZE) - SIZE / 2 + 0.5)) > SIZE / 2.5
+    lighter = chalked - without
+    assert lighter[inside].mean() > 0.15
+    assert np.corrcoef(lighter[inside], tooth_on_frame(settings, SIZE, SIZE)[inside])[0, 1] >= 0.3
+    assert np.array_equal(chalked[outside], without[outside])  # no chalk on the background
+
+
+def test_aovs_are_registered_once(bpy_module):
+    from charcoal.charcoal_addon import api, sheet
+
+    scene, _ = sphere_scene(32, ORTHO, segments=16, rings=8)
+    api.add_paper(scene)
+    api.add_paper(scene, paper_type="rough")
+    names = [a.name for a in bpy_module.context.view_layer.aovs]
+    assert sorted(names) == sorted(sheet.AOV_NAMES)
+    assert all(a.type == "VALUE" for a in bpy_module.context.view_layer.aovs)
+
+
+@pytest.mark.parametrize("changes", [{"paper_type": "canvas"}, {"colour": "red"}, {"tooth": 1.5}, {"depth": "x"}])
+def test_sheet_settings_are_validated(bpy_module, changes):
+    from charcoal.charcoal_addon import api
+
+    scene, _ = sphere_scene(32, ORTHO, segments=16, rings=8)
+    with pytest.raises(api.CharcoalError) as error:
+        api.add_paper(scene, **changes)
+    assert "\n" not in str(error.value) and next(iter(changes)) in str(error.value)
+    assert api.paper_settings(scene) is None
