@@ -68,6 +68,12 @@ NODE_OPTIONS = {
     "charcoal_nearest": (((4, 0), ("prop", "interpolation", "Nearest")),
                          ((4, 5), ("prop", "interpolation", "NEAREST")),
                          ((5, 0), ("inputs", {"Interpolation": "Nearest"}))),
+    # The sheet's contour (node_groups/sheet_compositor.py): a Sobel filter, 3 and 7 px Gaussian blurs.
+    "charcoal_sobel": (((4, 0), ("prop", "filter_type", "SOBEL")), ((5, 0), ("inputs", {"Type": "Sobel"}))),
+    "charcoal_blur": (((4, 0), ("props", {"filter_type": "GAUSS", "size_x": 3, "size_y": 3})),
+                      ((5, 0), ("inputs", {"Type": "Gaussian", "Size": (3.0, 3.0)}))),
+    "charcoal_blur_wide": (((4, 0), ("props", {"filter_type": "GAUSS", "size_x": 7, "size_y": 7})),
+                           ((5, 0), ("inputs", {"Type": "Gaussian", "Size": (7.0, 7.0)}))),
 }
 WRAP_TILES_PAST_IMAGE = ((4, 0), False), ((4, 5), True)
 
@@ -85,6 +91,9 @@ def set_option(node, option: str, enabled: bool) -> None:
     how = pick(NODE_OPTIONS[option])
     if how[0] == "prop":
         setattr(node, how[1], how[2])
+    elif how[0] == "props":
+        for prop, value in how[1].items():
+            setattr(node, prop, value)
     else:
         for socket, value in how[1].items():
             node.inputs[socket].default_value = value

@@ -33,18 +33,35 @@ def render_layers(tree, scene):
     return next((n for n in layers if n.scene in (None, scene)), layers[0] if layers else None)
 
 
-def wire_passes(scene, tree, node) -> bool:
+def _link(tree, output, target) -> None:
+    if not (target.is_linked and target.links[0].from_socket == output):
+        tree.links.new(output, target)
+
+
+def _unlink(tree, target) -> None:
+    for link in list(target.links):
+        tree.links.remove(link)
+
+
+def wire_passes(scene, tree, node, edges: bool = False) -> bool:
     """Register the AOVs on the Render Layers node's view layer and feed charcoal_chalk into the
-    group's Chalk input. False (chalk stays 0) where the tree has no Render Layers node."""
+    group's Chalk input; with `edges`, turn on the Normal and Z passes and feed them in too
+    (without, unlink them: the contour costs nothing then). False (chalk stays 0) where the
+    tree has no Render Layers node."""
     layers = render_layers(tree, scene)
     if layers is None:
         return False
     view_layer = scene.view_layers.get(layers.layer) or scene.view_layers[0]
     ensure_aovs(view_layer)
+    if edges:
+        view_layer.use_pass_normal = view_layer.use_pass_z = True
+        _link(tree, layers.outputs["Normal"], node.inputs["Normal"])
+        _link(tree, layers.outputs["Depth"], node.inputs["Depth Pass"])
+    else:
+        _unlink(tree, node.inputs["Normal"])
+        _unlink(tree, node.inputs["Depth Pass"])
     output = layers.outputs.get(CHALK_AOV)
     if output is None or not output.enabled:
         return False
-    target = node.inputs["Chalk"]
-    if not (target.is_linked and target.links[0].from_socket == output):
-        tree.links.new(output, target)
+    _link(tree, output, node.inputs["Chalk"])
     return True

@@ -19,7 +19,7 @@ from dataclasses import asdict, dataclass
 from ..textures import validate
 from ..textures.sheet import SheetSpec, paper_colour, paper_type
 from .graph import Graph
-from .sheet_compositor import TOOTH_IMAGE_NODE, build_sheet, tiled
+from .sheet_compositor import TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE, build_sheet, tiled
 
 PAPER_GROUP = "Charcoal Paper"
 PAPER_VERSION = 2  # 2: the sheet (tooth deposit, paper colour, chalk)
@@ -52,6 +52,8 @@ class PaperSettings:
     light_angle: float = 135.0  # degrees: where the relief is lit from
     depth: float | None = None  # how far below white the relief reaches
     tooth: float | None = None  # 0 .. 1: how much of the charcoal (and chalk) the tooth catches
+    edges: bool = False  # lost-and-found contour from the Normal and Depth passes
+    edge_weight: float = 0.8  # 0 .. 1: the contour's darkness on the shadow side
     tile: int = 512  # texels of the repeating tile (pixels on the frame)
     seed: int = 0
 
@@ -64,6 +66,9 @@ class PaperSettings:
             set_("depth", validate.number("depth", self.depth, 0.0, 1.0))
         if self.tooth is not None:
             set_("tooth", validate.number("tooth", self.tooth, 0.0, 1.0))
+        if not isinstance(self.edges, bool):
+            raise ValueError(f"edges must be True or False, got {self.edges!r}")
+        set_("edge_weight", validate.number("edge_weight", self.edge_weight, 0.0, 1.0))
         set_("tile", validate.size("tile", self.tile))
         set_("seed", validate.seed(self.seed))
         self.texture_spec()  # validates coarseness and light angle against the tile
@@ -90,12 +95,13 @@ class PaperSettings:
 
     def image_specs(self) -> dict:
         """Group image node name -> texture spec."""
-        return {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec()}
+        wobble = SheetSpec(self.paper_type, "wobble", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+        return {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec(), WOBBLE_IMAGE_NODE: wobble}
 
     def socket_values(self) -> dict:
         colour = tuple(_srgb_to_linear(c) for c in paper_colour(self.colour)) + (1.0,)
         return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share,
-                "Paper Colour": colour}
+                "Paper Colour": colour, "Edges": self.edge_weight if self.edges else 0.0}
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -22,6 +22,8 @@ from __future__ import annotations
 from .graph import Graph
 
 TOOTH_IMAGE_NODE = "Tooth"
+WOBBLE_IMAGE_NODE = "Wobble"
+LOST = 0.12  # the weight of a contour on the lightest side: faint, not gone
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -58,6 +60,69 @@ def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
                   name=f"{prefix} Caught")
 
 
+def sobel(g: Graph, image, name: str):
+    """Sum over channels of the Sobel gradient magnitude (one Filter node)."""
+    edge = g.add("CompositorNodeFilter", name, {"charcoal_sobel": True}, "Sobel", Image=image, Fac=1.0)
+    parts = g.add("CompositorNodeSeparateColor", f"{name} Channels", Image=edge["Image"])
+    return g.math("ADD", g.math("ADD", parts["Red"], parts["Green"], name=f"{name} RG"), parts["Blue"],
+                  name=f"{name} Sum")
+
+
+def build_edges(g: Graph, darkness, tooth_height, tooth):
+    """Lost-and-found contour darkness from the Normal and Depth passes (0 where `Edges` is 0).
+
+    Found where the depth or the normal breaks (silhouettes, creases); its weight follows the
+    drawing's tone nearby (heavy on the shadow side, LOST on the lit side), drawn as three light
+    passes offset by a pixel or two and faded in and out by a slow noise, then caught by the
+    tooth, so a faint line breaks into the peaks."""
+    weight = g.input("Edges", default=0.0, min=0.0, max=1.0, description="Contour weight (0: no contour)")
+    normal = g.input("Normal", "COLOR", default=(0.0, 0.0, 0.0, 1.0), description="The Normal pass")
+    depth = g.input("Depth Pass", default=1.0, description="The Depth (Z) pass")
+    # Relative depth breaks of 10% or more: Sobel(1 / z) x z. 1 / z is 0 on the background as
+    # outside the frame (so the frame's border draws no line); z is capped for the background.
+    near_z = g.math("MAXIMUM", depth, 1e-3, name="Depth Near")
+    inverse = g.math("DIVIDE", 1.0, near_z, name="Inverse Depth")
+    relative = g.math("MULTIPLY", sobel(g, inverse, "Depth Edges"), g.math("MINIMUM", near_z, 1e4, name="Depth Far"),
+                      name="Relative Depth Break")
+    from_depth = clamp01(g, g.math("SUBTRACT", relative, 0.4, name="Depth Threshold"), "Depth Break")
+    from_normal = clamp01(g, g.math("MULTIPLY", g.math("SUBTRACT", sobel(g, normal, "Normal Edges"), 1.0,
+                                                       name="Normal Threshold"), 0.5, name="Normal Gain"),
+                          "Normal Break")
+    sharp = g.math("MAXIMUM", from_depth, from_normal, name="Edge")
+    # The filters mark the object's side of a silhouette: a small blur spreads the line over
+    # the boundary, a charcoal line's width (2-3 px) rather than a one-pixel rim.
+    spread = g.add("CompositorNodeBlur", "Edge Spread", {"charcoal_blur": True}, "Line width", Image=sharp)
+    edge = clamp01(g, g.math("MULTIPLY", g.add("CompositorNodeRGBToBW", "Edge Spread Grey",
+                                               Image=spread["Image"])["Val"], 2.0, name="Edge Gain"), "Line Width")
+    # The tone beside the edge (the background side of a silhouette is white): one small blur.
+    near = g.add("CompositorNodeBlur", "Tone Nearby", {"charcoal_blur_wide": True}, "Tone nearby", Image=darkness)
+    # Squared: only a passage darker than about half finds its line; lighter ones lose it.
+    tone = g.math("POWER", clamp01(g, g.math("MULTIPLY", g.add("CompositorNodeRGBToBW", "Tone Grey",
+                                                                Image=near["Image"])["Val"], 2.0, name="Tone Gain"),
+                                   "Tone Clamp"), 2.0, name="Tone")
+    found = g.math("MULTIPLY", weight, g.math("MULTIPLY_ADD", tone, 1.0 - LOST, LOST, name="Lost Or Found"),
+                   name="Edge Weight")
+    wobble = tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)")
+    fades = {"whole": None, "up": wobble,
+             "down": g.math("SUBTRACT", 1.0, wobble, name="Fade Down")}
+    lightness = None
+    # (dx, dy, share, how the slow noise fades it): the hand's two or three tries at the line.
+    for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.9, "whole"), (2, -1, 0.6, "up"), (-1, 2, 0.6, "down"))):
+        # The fade comes first: a node takes its first input's domain, and a shifted copy's
+        # domain would leave a black band along the frame's border.
+        copy = edge if i == 0 else g.add("CompositorNodeTranslate", f"Edge Copy {i}", {}, "Offset copy", Image=edge,
+                                         X=float(dx), Y=float(dy))["Image"]
+        if i:
+            copy = g.add("CompositorNodeRGBToBW", f"Edge Copy {i} Grey", Image=copy)["Val"]
+        faded = copy if fades[fade] is None else g.math("MULTIPLY", fades[fade], copy, name=f"Pass {i} Faded")
+        amount = g.math("MULTIPLY", faded, share, name=f"Pass {i} Share")
+        pass_light = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", amount, found, name=f"Pass {i}"), name=f"Pass {i} Light")
+        lightness = pass_light if lightness is None else g.math("MULTIPLY", lightness, pass_light,
+                                                                name=f"Passes To {i}")
+    line = g.math("SUBTRACT", 1.0, lightness, name="Line")
+    return caught(g, line, tooth_height, tooth, "Line")
+
+
 def build_sheet(g: Graph, image, strength, depth, relief_grey):
     """The sheet's nodes in `g` after the relief: returns the frame output."""
     tooth = g.input("Tooth", default=0.6, min=0.0, max=1.0, description="How much of the charcoal the tooth catches")
@@ -76,7 +141,10 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey):
 
     shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief_grey, name="Shadow"), 2.0, name="Compress Near White")
     bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")
-    grey = g.math("MULTIPLY", bump, g.math("SUBTRACT", 1.0, charcoal, name="Lightness"), name="Sheet Grey")
+    line = build_edges(g, darkness, height, tooth)
+    lightness = g.math("MULTIPLY", g.math("SUBTRACT", 1.0, charcoal, name="Lightness"),
+                       g.math("SUBTRACT", 1.0, line, name="Line Lightness"), name="Drawn Lightness")
+    grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")
     sheet = g.multiply_colors(colour, g.srgb_to_linear(grey, "Sheet"), name="On The Paper")
     chalked = g.add("ShaderNodeMix", "Chalk Over", {"data_type": "RGBA", "blend_type": "MIX", "clamp_result": False,
                                                     "clamp_factor": True}, "Chalk over the paper",

@@ -121,3 +121,31 @@ def test_sheet_settings_are_validated(bpy_module, changes):
         api.add_paper(scene, **changes)
     assert "\n" not in str(error.value) and next(iter(changes)) in str(error.value)
     assert api.paper_settings(scene) is None
+
+
+def test_lost_and_found_contour(bpy_module, tmp_path):
+    """A sphere lit from -x: the contour is drawn on the dark side, faint and broken on the lit."""
+    from charcoal.charcoal_addon import api
+
+    scene, sphere = sphere_scene(SIZE, ORTHO, segments=64, rings=32)
+    bpy_module.ops.object.light_add(type="SUN")
+    sun = bpy_module.context.active_object
+    sun.rotation_euler = sun_rotation_towards((-1.0, 0.0, 0.35))
+    api.apply([sphere], preset="lightly_shaded", light="sun", sun=sun.name)
+    api.add_paper(scene)
+    without = render(tmp_path, "no_edges", scene)
+    api.add_paper(scene, edges=True)
+    assert scene.view_layers[0].use_pass_normal and scene.view_layers[0].use_pass_z
+    drawn = render(tmp_path, "edges", scene)
+    line = without - drawn  # how much the contour darkened each pixel
+    # Just outside the silhouette (r = 1 .. 1 + 3 px), where the plain drawing is bare paper.
+    c = (np.arange(SIZE) + 0.5 - SIZE / 2) * ORTHO / SIZE
+    x, y = np.meshgrid(c, -c)
+    ring = (np.hypot(x, y) > 1.0 + 0.5 * ORTHO / SIZE) & (np.hypot(x, y) < 1.0 + 3 * ORTHO / SIZE)
+    lit, dark = ring & (x < -0.7), ring & (x > 0.7)
+    assert dark.sum() > 50 and lit.sum() > 50
+    assert line[dark].mean() > 0.15  # found: drawn on the shadow side
+    assert 0.0 < line[lit].mean() <= line[dark].mean() / 3  # lost: faint, not gone
+    assert (line[lit] < 0.02).mean() > 0.3  # and broken
+    api.add_paper(scene, edges=False)
+    assert np.array_equal(render(tmp_path, "off_again", scene), without)

@@ -8,6 +8,8 @@ parallel lines of laid paper) from which two tiles are made:
 - ``height``: the tooth, equalised to a uniform distribution in (0, 1), so that "charcoal sits
   where the height exceeds 1 - darkness" deposits exactly the drawing's mean tone (the
   compositor's tooth deposit, node_groups/sheet_compositor.py).
+- ``wobble``: a slow noise (about 8 pixels), uniform in (0, 1), that fades the contour's
+  offset copies in and out (the hand's wandering line).
 - ``relief``: the embossed height (its directional derivative), in [0, 1], which the compositor
   compresses near white as a shallow bump multiply.
 
@@ -24,7 +26,7 @@ import numpy as np
 from . import validate
 from .paper import paper_height
 
-__all__ = ["PAPER_TYPES", "PAPER_COLOURS", "PaperType", "sheet_height", "sheet_tooth", "sheet_relief", "SheetSpec",
+__all__ = ["PAPER_TYPES", "PAPER_COLOURS", "PaperType", "sheet_height", "sheet_tooth", "sheet_relief", "sheet_wobble", "SheetSpec",
            "paper_type", "paper_colour"]
 
 
@@ -105,10 +107,19 @@ def sheet_tooth(width: int = 512, height: int = 512, kind: str = "medium", coars
 
     Uniform heights make the compositor's deposit h^((1 - d) / d) average exactly d: the
     drawing's tones survive while light passages touch only the peaks."""
-    field = sheet_height(width, height, kind, coarseness, seed)
+    return _equalised(sheet_height(width, height, kind, coarseness, seed))
+
+
+def _equalised(field) -> np.ndarray:
     ranks = np.empty(field.size, dtype=np.float64)
     ranks[np.argsort(field, axis=None, kind="stable")] = np.arange(field.size)
     return ((ranks + 0.5) / field.size).reshape(field.shape).astype(np.float32)
+
+
+def sheet_wobble(width: int = 512, height: int = 512, seed: int = 0) -> np.ndarray:
+    """A slow periodic noise, uniform in (0, 1), float32: where the contour's copies wander."""
+    width, height, seed = validate.size("width", width), validate.size("height", height), validate.seed(seed)
+    return _equalised(paper_height(width, height, min(8.0, min(width, height) / 8.0), seed + 101))
 
 
 def sheet_relief(width: int = 512, height: int = 512, kind: str = "medium", coarseness=None, light_angle: float = 135.0,
@@ -128,7 +139,7 @@ def sheet_relief(width: int = 512, height: int = 512, kind: str = "medium", coar
 
 @dataclass(frozen=True)
 class SheetSpec:
-    """One tile of a paper type for the texture bank: its `layer` is 'relief' or 'height'."""
+    """One tile of a paper type for the texture bank: its `layer` is 'relief', 'height' or 'wobble'."""
 
     paper_type: str = "medium"
     layer: str = "relief"
@@ -140,8 +151,8 @@ class SheetSpec:
     kind = "sheet"
 
     def __post_init__(self):
-        if self.layer not in ("relief", "height"):
-            raise ValueError(f"layer must be 'relief' or 'height', got {self.layer!r}")
+        if self.layer not in ("relief", "height", "wobble"):
+            raise ValueError(f"layer must be 'relief', 'height' or 'wobble', got {self.layer!r}")
         width, height, spec, coarseness, seed = _check(self.width, self.height, self.paper_type, self.coarseness,
                                                        self.seed)
         for name, value in (("width", width), ("height", height), ("coarseness", float(coarseness)), ("seed", seed),
@@ -160,6 +171,8 @@ class SheetSpec:
         return f"sheet_{self.paper_type}_{self.layer}_{_params_key(self.params())}"
 
     def generate(self) -> np.ndarray:
+        if self.layer == "wobble":
+            return sheet_wobble(self.width, self.height, self.seed)
         if self.layer == "height":
             return sheet_tooth(self.width, self.height, self.paper_type, self.coarseness, self.seed)
         return sheet_relief(self.width, self.height, self.paper_type, self.coarseness, self.light_angle, self.seed)
