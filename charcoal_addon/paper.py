@@ -87,8 +87,11 @@ def remove_handler() -> None:
 def add(scene, settings: PaperSettings):
     """Put the paper on `scene`'s frame (or update it); returns the group node."""
     tree, output = _tree_and_output(scene)
-    group, _ = ensure_group(paper_spec())
     node = tree.nodes.get(PAPER_NODE)
+    ends = _ends(node) if node is not None else None
+    group, built = ensure_group(paper_spec(settings.edges))  # rebuilt in place when edges toggle
+    if built and ends is not None:  # a new interface drops the group node's links: restore them
+        _reconnect(tree, node, *ends)
     if node is None:
         node = tree.nodes.new("CompositorNodeGroup")
         node.name = node.label = PAPER_NODE
@@ -115,14 +118,27 @@ def add(scene, settings: PaperSettings):
     return node
 
 
+def _ends(node) -> tuple:
+    """What feeds the group node's Image input, and what its Image output feeds."""
+    source = node.inputs["Image"].links[0].from_socket if node.inputs["Image"].is_linked else None
+    return source, [link.to_socket for link in node.outputs["Image"].links]
+
+
+def _reconnect(tree, node, source, targets) -> None:
+    if source is not None and not node.inputs["Image"].is_linked:
+        tree.links.new(source, node.inputs["Image"])
+    for target in targets:
+        if not target.is_linked:
+            tree.links.new(node.outputs["Image"], target)
+
+
 def remove(scene) -> bool:
     """Take the paper off `scene`, reconnecting what it sat between. False if it had none."""
     tree = compat.compositor_tree(scene, create=False)
     node = tree.nodes.get(PAPER_NODE) if tree is not None else None
     if node is None:
         return False
-    source = node.inputs["Image"].links[0].from_socket if node.inputs["Image"].is_linked else None
-    targets = [link.to_socket for link in node.outputs["Image"].links]
+    source, targets = _ends(node)
     tree.nodes.remove(node)
     if source is not None:
         for target in targets:

@@ -38,28 +38,20 @@ def _link(tree, output, target) -> None:
         tree.links.new(output, target)
 
 
-def _unlink(tree, target) -> None:
-    for link in list(target.links):
-        tree.links.remove(link)
-
-
 def wire_passes(scene, tree, node, edges: bool = False) -> bool:
     """Register the AOVs on the Render Layers node's view layer and feed charcoal_chalk into the
     group's Chalk input; with `edges`, turn on the Normal and Z passes and feed them in too
-    (without, unlink them: the contour costs nothing then). False (chalk stays 0) where the
+    (the passes stay on when edges go off: the user may use them). False (chalk stays 0) where the
     tree has no Render Layers node."""
     layers = render_layers(tree, scene)
     if layers is None:
         return False
     view_layer = scene.view_layers.get(layers.layer) or scene.view_layers[0]
     ensure_aovs(view_layer)
-    if edges:
+    if edges:  # the group has these inputs only with edges (see paper_spec)
         view_layer.use_pass_normal = view_layer.use_pass_z = True
         _link(tree, layers.outputs["Normal"], node.inputs["Normal"])
         _link(tree, layers.outputs["Depth"], node.inputs["Depth Pass"])
-    else:
-        _unlink(tree, node.inputs["Normal"])
-        _unlink(tree, node.inputs["Depth Pass"])
     output = layers.outputs.get(CHALK_AOV)
     if output is None or not output.enabled:
         return False

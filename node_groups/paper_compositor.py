@@ -27,13 +27,14 @@ PAPER_IMAGE_NODE = "Paper"
 PAPER_NODE = "Charcoal Paper"  # the group node in the scene's compositor
 
 
-def paper_spec():
+def paper_spec(edges: bool = False):
+    """The group; with `edges`, also the contour's nodes (without, they cost nothing)."""
     g = Graph(PAPER_GROUP, "CompositorNodeTree", PAPER_VERSION, "The sheet on the frame: tooth, chalk, bump")
     image = g.input("Image", "COLOR", default=(1.0, 1.0, 1.0, 1.0), description="The rendered frame")
     strength = g.input("Strength", default=1.0, min=0.0, max=1.0, description="0 leaves the frame unchanged")
-    depth = g.input("Depth", default=0.07, min=0.0, max=1.0, description="How far the relief darkens white")
+    depth = g.input("Depth", default=0.05, min=0.0, max=1.0, description="How far the relief darkens white")
     relief = tiled(g, PAPER_IMAGE_NODE, "Paper relief (tile)")
-    g.output("Image", build_sheet(g, image, strength, depth, relief), type="COLOR")
+    g.output("Image", build_sheet(g, image, strength, depth, relief, edges), type="COLOR")
     return g.spec()
 
 
@@ -96,12 +97,13 @@ class PaperSettings:
     def image_specs(self) -> dict:
         """Group image node name -> texture spec."""
         wobble = SheetSpec(self.paper_type, "wobble", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
-        return {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec(), WOBBLE_IMAGE_NODE: wobble}
+        specs = {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec()}
+        return {**specs, WOBBLE_IMAGE_NODE: wobble} if self.edges else specs
 
     def socket_values(self) -> dict:
         colour = tuple(_srgb_to_linear(c) for c in paper_colour(self.colour)) + (1.0,)
         return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share,
-                "Paper Colour": colour, "Edges": self.edge_weight if self.edges else 0.0}
+                "Paper Colour": colour, **({"Edges": self.edge_weight} if self.edges else {})}
 
     def to_dict(self) -> dict:
         return asdict(self)

@@ -123,8 +123,8 @@ def build_edges(g: Graph, darkness, tooth_height, tooth):
     return caught(g, line, tooth_height, tooth, "Line")
 
 
-def build_sheet(g: Graph, image, strength, depth, relief_grey):
-    """The sheet's nodes in `g` after the relief: returns the frame output."""
+def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = False):
+    """The sheet's nodes in `g` after the relief (with `edges`, the contour): the frame output."""
     tooth = g.input("Tooth", default=0.6, min=0.0, max=1.0, description="How much of the charcoal the tooth catches")
     colour = g.input("Paper Colour", "COLOR", default=(1.0, 1.0, 1.0, 1.0), description="The sheet (scene linear)")
     chalk = g.input("Chalk", default=0.0, min=0.0, max=1.0, description="White chalk (the charcoal_chalk AOV)")
@@ -141,9 +141,11 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey):
 
     shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief_grey, name="Shadow"), 2.0, name="Compress Near White")
     bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")
-    line = build_edges(g, darkness, height, tooth)
-    lightness = g.math("MULTIPLY", g.math("SUBTRACT", 1.0, charcoal, name="Lightness"),
-                       g.math("SUBTRACT", 1.0, line, name="Line Lightness"), name="Drawn Lightness")
+    lightness = g.math("SUBTRACT", 1.0, charcoal, name="Lightness")
+    if edges:
+        line = build_edges(g, darkness, height, tooth)
+        lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
+                           name="Drawn Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")
     sheet = g.multiply_colors(colour, g.srgb_to_linear(grey, "Sheet"), name="On The Paper")
     chalked = g.add("ShaderNodeMix", "Chalk Over", {"data_type": "RGBA", "blend_type": "MIX", "clamp_result": False,

@@ -149,3 +149,21 @@ def test_lost_and_found_contour(bpy_module, tmp_path):
     assert (line[lit] < 0.02).mean() > 0.3  # and broken
     api.add_paper(scene, edges=False)
     assert np.array_equal(render(tmp_path, "off_again", scene), without)
+
+
+def test_edges_on_and_off_keep_the_users_graph(bpy_module):
+    from charcoal.charcoal_addon import api, compat
+
+    scene, _ = sphere_scene(32, ORTHO, segments=16, rings=8)
+    tree = compat.compositor_tree(scene)
+    output = compat.compositor_output(tree)
+    api.add_paper(scene)
+    paper = tree.nodes["Charcoal Paper"]
+    assert "Normal" not in paper.inputs  # no contour nodes, no cost, without edges
+    for edges in (True, False, True):
+        api.add_paper(scene, edges=edges)  # the group is rebuilt: its links must survive
+        paper = tree.nodes["Charcoal Paper"]
+        assert output.inputs["Image"].links[0].from_node == paper
+        assert paper.inputs["Image"].links[0].from_node.bl_idname == "CompositorNodeRLayers"
+        assert paper.inputs["Chalk"].is_linked
+        assert ("Normal" in paper.inputs and paper.inputs["Normal"].is_linked) == edges
