@@ -1,4 +1,4 @@
-"""The compositor group "Charcoal Paper": the paper's 2D bump map on the rendered frame.
+"""The compositor group "Charcoal Paper": the sheet (tooth, chalk) and the paper's 2D bump map on the frame.
 
 "After rendering the textured model, we use the hardware accelerated alpha blending to bump map
 the paper texture on the rendered frame" (section 4.4). The relief image (an embossed noise,
@@ -16,51 +16,76 @@ from __future__ import annotations
 
 from dataclasses import asdict
 
-from ..textures import PaperSpec
+from ..textures.sheet import SheetSpec, paper_colour, paper_type
 from .graph import Graph
 from .settings_table import PAPER, PAPER_NODE, socket_options, table_fields
+from .sheet_compositor import TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE, build_sheet, tiled
 
 PAPER_GROUP = "Charcoal Paper"
-PAPER_VERSION = 2  # 2: Depth's default from the settings table (0.2)
+PAPER_VERSION = 3  # 2: Depth's default from the settings table; 3: the sheet (tooth, colour, chalk)
 PAPER_IMAGE_NODE = "Paper"
 
 
-def paper_spec():
-    g = Graph(PAPER_GROUP, "CompositorNodeTree", PAPER_VERSION, "Paper bump map on the frame")
+def paper_spec(edges: bool = False):
+    """The group; with `edges`, also the contour's nodes (without, they cost nothing)."""
+    g = Graph(PAPER_GROUP, "CompositorNodeTree", PAPER_VERSION, "The sheet on the frame: tooth, chalk, bump")
     image = g.input("Image", "COLOR", default=(1.0, 1.0, 1.0, 1.0), description="The rendered frame")
     strength = g.input("Strength", description="0 leaves the frame unchanged", **socket_options(PAPER, "Strength"))
-    depth = g.input("Depth", description="How far the relief darkens white", **socket_options(PAPER, "Depth"))
-    paper = g.add("CompositorNodeImage", PAPER_IMAGE_NODE, label="Paper relief (tile)")
-    # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
-    tiled = g.add("CompositorNodeTranslate", "Tile Paper", {"charcoal_wrap": True, "charcoal_nearest": True},
-                  "Tile at native pixels", Image=paper["Image"], X=0.0, Y=0.0)
-    relief = g.add("CompositorNodeRGBToBW", "Relief", Image=tiled["Image"])["Val"]
-    # Squaring the shadow keeps most of the sheet near white with darker pits of tooth, as
-    # paper looks, instead of a relief centred on mid grey (still in [1 - depth, 1]).
-    shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief, name="Shadow"), 2.0, name="Compress Near White")
-    amount = g.math("MULTIPLY", g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), strength, name="Bump Amount")
-    bump = g.math("SUBTRACT", 1.0, amount, name="Bump", label="Bump (display)")
-    bump_linear = g.srgb_to_linear(bump, "Bump")
-    out = g.multiply_colors(image, bump_linear, name="Emboss", label="Frame x bump")
-    g.output("Image", out, type="COLOR")
+    depth = g.input("Depth", default=0.05, min=0.0, max=1.0, description="How far the relief darkens white")
+    relief = tiled(g, PAPER_IMAGE_NODE, "Paper relief (tile)")
+    g.output("Image", build_sheet(g, image, strength, depth, relief, edges), type="COLOR")
     return g.spec()
+
+
+def _srgb_to_linear(value: float) -> float:
+    return value / 12.92 if value < 0.04045 else ((value + 0.055) / 1.055) ** 2.4
 
 
 @table_fields(PAPER)
 class PaperSettings:
-    """The paper of one scene: one field per row of `settings_table.PAPER`."""
+    """The paper of one scene: one field per row of `settings_table.PAPER` (coarseness, depth
+    and tooth: None is the paper type's own value)."""
 
     def __post_init__(self):
         self.texture_spec()  # checks coarseness against the tile (at most tile / 8)
 
-    def texture_spec(self) -> PaperSpec:
+    def resolved(self, name: str):
+        """A setting's value in effect: coarseness, depth and tooth fall back to the paper type's."""
+        fallback = {"coarseness": lambda: self.feature_size, "depth": lambda: self.relief_depth,
+                    "tooth": lambda: self.tooth_share}
+        value = getattr(self, name)
+        return fallback[name]() if value is None and name in fallback else value
+
+    @property
+    def relief_depth(self) -> float:
+        return paper_type(self.paper_type).depth if self.depth is None else self.depth
+
+    @property
+    def tooth_share(self) -> float:
+        return paper_type(self.paper_type).tooth if self.tooth is None else self.tooth
+
+    @property
+    def feature_size(self) -> float:
+        return self.texture_spec().coarseness
+
+    def texture_spec(self) -> SheetSpec:
         """The relief tile at full range (depth 1): the group scales it by `depth`."""
-        return PaperSpec(coarseness=self.coarseness, light_angle=self.light_angle, depth=1.0, width=self.tile,
-                         height=self.tile, seed=self.seed)
+        return SheetSpec(self.paper_type, "relief", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+
+    def tooth_spec(self) -> SheetSpec:
+        """The tooth (height) tile of the same sheet."""
+        return SheetSpec(self.paper_type, "height", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+
+    def image_specs(self) -> dict:
+        """Group image node name -> texture spec."""
+        wobble = SheetSpec(self.paper_type, "wobble", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+        specs = {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec()}
+        return {**specs, WOBBLE_IMAGE_NODE: wobble} if self.edges else specs
 
     def socket_values(self) -> dict:
-        """{input socket of the Charcoal Paper group node: value}."""
-        return {row.socket: row.socket_value(getattr(self, row.name)) for row in PAPER if row.socket}
+        colour = tuple(_srgb_to_linear(c) for c in paper_colour(self.colour)) + (1.0,)
+        return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share,
+                "Paper Colour": colour, **({"Edges": self.edge_weight} if self.edges else {})}
 
     def to_dict(self) -> dict:
         return asdict(self)

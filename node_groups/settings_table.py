@@ -13,6 +13,7 @@ from dataclasses import dataclass
 
 from ..textures import validate
 from ..textures import PiecewiseLinear, Step, operator_from_dict
+from ..textures.sheet import PAPER_COLOURS, PAPER_TYPES
 
 OPERATORS = ("gamma", "curve", "step")
 LIGHTS = ("key", "headlight", "sun", "scene")
@@ -34,7 +35,7 @@ PAPER_NODE = "Charcoal Paper"
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
 
 # Python annotations of the dataclass fields, per kind.
-_ANNOTATIONS = {"float": "float", "int": "int", "choice": "str", "name": "str", "curve": "tuple",
+_ANNOTATIONS = {"float": "float", "bool": "bool", "int": "int", "choice": "str", "name": "str", "curve": "tuple",
                 "operator": "dict | None", "vector3": "tuple", "size": "int"}
 
 
@@ -82,6 +83,12 @@ class Setting:
     def check(self, value):
         """`value` validated and normalised; ValueError naming the setting otherwise."""
         kind, name = self.kind, self.name
+        if value is None and self.default is None and kind == "float":
+            return None  # "not set": the owner's own value (e.g. the paper type's depth)
+        if kind == "bool":
+            if not isinstance(value, bool):
+                raise ValueError(f"{name} must be True or False, got {value!r}")
+            return value
         if kind == "float":
             return validate.number(name, value, *self.hard)
         if kind == "int":
@@ -223,13 +230,27 @@ MATERIAL = (
 
 PAPER = (
     Setting("strength", "float", 1.0, hard=(0.0, 1.0), node=PAPER_NODE, socket="Strength",
-            flag="--paper-strength", help="0 leaves the frame unchanged .. 1", section="Paper", label="Strength"),
-    Setting("coarseness", "float", 1.5, hard=(0.5, 512.0), soft=(0.5, 16.0), unit="pixels",
-            flag="--paper-coarseness", help="size of the paper's tooth (at most a tile / 8)",
+            flag="--paper-strength", help="0 leaves the frame unchanged (bit-identical) .. 1", section="Paper",
+            label="Strength"),
+    Setting("paper_type", "choice", "medium", choices=tuple(PAPER_TYPES), flag="--paper-type",
+            help="smooth (bristol), medium tooth, rough charcoal paper, laid (Ingres lines)", section="Paper",
+            label="Paper Type"),
+    Setting("colour", "choice", "white", choices=tuple(PAPER_COLOURS), flag="--paper-colour",
+            help="off-white, cream, or toned grey / blue-grey (white chalk shows on those)", section="Paper",
+            label="Colour"),
+    Setting("coarseness", "float", None, hard=(0.5, 512.0), soft=(0.5, 16.0), unit="pixels",
+            flag="--paper-coarseness", help="size of the paper's tooth (none: the paper type's; at most a tile / 8)",
             section="Paper", label="Coarseness"),
     Setting("light_angle", "float", 135.0, hard=(-360.0, 360.0), unit="degrees", help="where the relief is lit from"),
-    Setting("depth", "float", 0.2, hard=(0.0, 1.0), node=PAPER_NODE, socket="Depth",
-            help="how far below white the relief reaches", section="Paper", label="Depth"),
+    Setting("depth", "float", None, hard=(0.0, 1.0), help="how far below white the relief reaches (none: the "
+            "paper type's)", section="Paper", label="Depth"),
+    Setting("tooth", "float", None, hard=(0.0, 1.0), flag="--paper-tooth",
+            help="how much of the charcoal (and chalk) the tooth catches (none: the paper type's)",
+            section="Paper", label="Tooth"),
+    Setting("edges", "bool", False, flag="--edges", help="lost-and-found contour from the Normal and Depth passes",
+            section="Paper", label="Edges"),
+    Setting("edge_weight", "float", 0.8, hard=(0.0, 1.0), flag="--edge-weight",
+            help="the contour's darkness on the shadow side", section="Paper", label="Edge Weight"),
     Setting("tile", "size", 512, hard=(2, validate.MAX_SIZE), unit="pixels", help="side of the repeating tile"),
     Setting("seed", "int", 0, hard=(0, 2**31 - 1), help="random seed of the relief"),
 )

@@ -162,7 +162,11 @@ def spec_from_dict(params: dict):
     if kind == "strokes":
         params["operator"] = operator_from_dict(params["operator"])
         return StrokeSpec(**params)
-    raise ValueError(f"bank entry kind must be 'cet', 'strokes' or 'paper', got {kind!r}")
+    if kind == "sheet":
+        from .sheet import SheetSpec  # sheet.py imports the bank's key function
+
+        return SheetSpec(**params)
+    raise ValueError(f"bank entry kind must be 'cet', 'strokes', 'paper' or 'sheet', got {kind!r}")
 
 
 # The paper's Figure 3 operators times a range of grain densities (Figure 4), plus three paper

@@ -5,6 +5,8 @@ A row with a `flag` becomes that option; a paper row's option value lands in `pa
 
 from __future__ import annotations
 
+import argparse
+
 from ...node_groups.settings_table import MATERIAL, PAPER
 
 PAPER_PREFIX = "paper_"
@@ -15,7 +17,12 @@ def add_setting_options(parser, table=MATERIAL, prefix: str = "") -> None:
     for row in table:
         if not row.flag:
             continue
-        kind = {"choices": row.choices} if row.kind == "choice" else {"type": int if row.kind == "int" else float}
+        if row.kind == "choice":
+            kind = {"choices": row.choices}
+        elif row.kind == "bool":
+            kind = {"action": argparse.BooleanOptionalAction, "default": None}
+        else:
+            kind = {"type": int if row.kind == "int" else float}
         unit = f" ({row.unit})" if row.unit else ""
         parser.add_argument(row.flag, dest=prefix + row.name, help=f"{row.help}{unit}", **kind)
 

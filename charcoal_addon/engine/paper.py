@@ -17,6 +17,7 @@ from . import compat, images
 from .camera import frame_size
 from .messages import CharcoalError
 from .node_builder import ensure_group
+from .sheet import wire_passes
 
 SETTINGS_KEY = "charcoal_paper_settings"  # not "charcoal_paper": that is the PropertyGroup
 FRAME_IMAGE = "Charcoal Paper Frame"
@@ -51,11 +52,13 @@ def refresh_frame_image(scene) -> None:
     settings, node = read_settings(scene), paper_node(scene)
     if settings is None or node is None:
         return
-    tile = images.load_texture(settings.texture_spec())
-    frame = images.frame_sized(tile, *(max(1, int(side)) for side in frame_size(scene)), name=FRAME_IMAGE)
-    group_image = node.node_tree.nodes[PAPER_IMAGE_NODE]
-    if group_image.image != frame:
-        group_image.image = frame
+    for image_node, spec in settings.image_specs().items():
+        tile = images.load_texture(spec)
+        name = FRAME_IMAGE if image_node == PAPER_IMAGE_NODE else f"Charcoal {image_node} Frame"
+        frame = images.frame_sized(tile, *(max(1, int(side)) for side in frame_size(scene)), name=name)
+        group_image = node.node_tree.nodes[image_node]
+        if group_image.image != frame:
+            group_image.image = frame
 
 
 @bpy.app.handlers.persistent
@@ -80,8 +83,11 @@ def remove_handler() -> None:
 def add(scene, settings: PaperSettings):
     """Put the paper on `scene`'s frame (or update it); returns the group node."""
     tree, output = _tree_and_output(scene)
-    group, _ = ensure_group(paper_spec())
     node = tree.nodes.get(PAPER_NODE)
+    ends = _ends(node) if node is not None else None
+    group, built = ensure_group(paper_spec(settings.edges))  # rebuilt in place when edges toggle
+    if built and ends is not None:  # a new interface drops the group node's links: restore them
+        _reconnect(tree, node, *ends)
     if node is None:
         node = tree.nodes.new("CompositorNodeGroup")
         node.name = node.label = PAPER_NODE
@@ -95,15 +101,31 @@ def add(scene, settings: PaperSettings):
     for name, value in settings.socket_values().items():
         node.inputs[name].default_value = value
     scene[SETTINGS_KEY] = json.dumps(settings.to_dict())
-    image = images.load_texture(settings.texture_spec())
+    wire_passes(scene, tree, node, settings.edges)
     if compat.pick(compat.WRAP_TILES_PAST_IMAGE):
-        if group.nodes[PAPER_IMAGE_NODE].image != image:
-            group.nodes[PAPER_IMAGE_NODE].image = image
+        for image_node, spec in settings.image_specs().items():
+            image = images.load_texture(spec)
+            if group.nodes[image_node].image != image:
+                group.nodes[image_node].image = image
     else:
         refresh_frame_image(scene)
         ensure_handler()
     show_in_viewports()
     return node
+
+
+def _ends(node) -> tuple:
+    """What feeds the group node's Image input, and what its Image output feeds."""
+    source = node.inputs["Image"].links[0].from_socket if node.inputs["Image"].is_linked else None
+    return source, [link.to_socket for link in node.outputs["Image"].links]
+
+
+def _reconnect(tree, node, source, targets) -> None:
+    if source is not None and not node.inputs["Image"].is_linked:
+        tree.links.new(source, node.inputs["Image"])
+    for target in targets:
+        if not target.is_linked:
+            tree.links.new(node.outputs["Image"], target)
 
 
 def remove(scene) -> bool:
@@ -112,8 +134,7 @@ def remove(scene) -> bool:
     node = tree.nodes.get(PAPER_NODE) if tree is not None else None
     if node is None:
         return False
-    source = node.inputs["Image"].links[0].from_socket if node.inputs["Image"].is_linked else None
-    targets = [link.to_socket for link in node.outputs["Image"].links]
+    source, targets = _ends(node)
     tree.nodes.remove(node)
     if source is not None:
         for target in targets:

@@ -14,7 +14,13 @@ from .properties import PAPER_FIELDS
 # A setting shown only where it matters: operator parameters for their operator, the UV map
 # for UV grain.
 _SHOWN_WHEN = {"gamma": ("operator", "gamma"), "levels": ("operator", "step"), "curve": ("operator", "curve"),
-               "uv_map": ("grain_space", "uv")}
+               "uv_map": ("grain_space", "uv"),
+               # the paper's CET only in its own grain mode, the strokes' settings in theirs
+               **{name: ("grain_mode", "paper") for name in ("density", "grain_size", "blur", "stroke_length",
+                                                              "grain_jitter")},
+               **{name: ("grain_mode", "strokes") for name in ("stroke_density", "mark_length", "mark_width",
+                                                               "paper_light", "darkest", "hatching", "softness",
+                                                               "smudge_depth")}}
 
 
 def _draw_row(layout, context, material, settings, row) -> None:
@@ -58,6 +64,8 @@ def draw_settings(layout, context) -> None:
     row.menu("CHARCOAL_MT_styles", text="Style", icon="PRESET")
     row.operator("charcoal.style_save", text="", icon="ADD")
     for section, rows in _sections(MATERIAL).items():
+        if section == "Strokes" and settings.grain_mode != "strokes":
+            continue
         box = layout.box()
         box.label(text=section)
         for setting in rows:

@@ -20,7 +20,7 @@ from .. import api
 
 # The material rows with a panel field here: shown, not animated, a plain value (the curve has
 # its own widget).
-PANEL_KINDS = ("choice", "float", "name")
+PANEL_KINDS = ("choice", "float", "int", "name")
 MATERIAL_FIELDS = tuple(r for r in MATERIAL if r.section and not r.animates and r.kind in PANEL_KINDS)
 PAPER_FIELDS = tuple(r for r in PAPER if r.section)
 
@@ -59,15 +59,16 @@ def _material_accessors(row):
 
 def _paper_accessors(row):
     def get(self):
-        settings = api.paper_settings(self.id_data)
-        return getattr(settings, row.name) if settings is not None else row.default
+        settings = api.paper_settings(self.id_data) or api.PaperSettings()
+        value = settings.resolved(row.name)
+        return row.choices.index(value) if row.kind == "choice" else value
 
     def set(self, value):
         scene = self.id_data
         if api.paper_settings(scene) is None:
             print("charcoal: this scene has no paper: turn it on first")
             return
-        _quietly(api.add_paper, scene, **{row.name: value})
+        _quietly(api.add_paper, scene, **{row.name: row.choices[value] if row.kind == "choice" else value})
 
     return get, set
 
@@ -84,7 +85,11 @@ def _property(row, accessors):
         return bpy.props.EnumProperty(items=_items(row), **common)
     if row.kind == "name":
         return bpy.props.StringProperty(**common)
+    if row.kind == "bool":
+        return bpy.props.BoolProperty(**common)
     (low, high), (soft_low, soft_high) = row.hard, row.slider
+    if row.kind == "int":
+        return bpy.props.IntProperty(min=low, max=high, soft_min=soft_low, soft_max=soft_high, **common)
     return bpy.props.FloatProperty(min=low, max=high, soft_min=soft_low, soft_max=soft_high, **common)
 
 
