@@ -16,13 +16,19 @@ SIMPLIFY = "Charcoal Simplify"
 SIMPLIFY_VERSION = 1
 
 
-def simplify_spec():
-    g = Graph(SIMPLIFY, "GeometryNodeTree", SIMPLIFY_VERSION, "Blurred shading normal for the charcoal lookup")
+def simplify_name(iterations: int) -> str:
+    """One group per blur strength: a modifier's own input values are stored differently across
+    Blender versions, a constant in the group is the same everywhere."""
+    return f"{SIMPLIFY} x{iterations}"
+
+
+def simplify_spec(iterations: int = 12):
+    g = Graph(simplify_name(iterations), "GeometryNodeTree", SIMPLIFY_VERSION,
+              "Blurred shading normal for the charcoal lookup")
     geometry = g.input("Geometry", "GEOMETRY")
-    iterations = g.input("Iterations", "INT", default=12, min=1, max=200, description="Blur passes")
     normal = g.add("GeometryNodeInputNormal", "Normal")["Normal"]
     blurred = g.add("GeometryNodeBlurAttribute", "Blur Normal", {"data_type": "FLOAT_VECTOR"},
-                    Value=normal, Iterations=iterations, Weight=1.0)["Value"]
+                    Value=normal, Iterations=int(iterations), Weight=1.0)["Value"]
     stored = g.add("GeometryNodeStoreNamedAttribute", "Store Smoothed Normal",
                    {"data_type": "FLOAT_VECTOR", "domain": "POINT"}, Geometry=geometry,
                    Name=SMOOTH_NORMAL_ATTRIBUTE, Value=blurred)["Geometry"]

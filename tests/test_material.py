@@ -16,7 +16,8 @@ from scenes import (
 # These tests hold the paper's own pipeline (Figure 2's stages, the CET lookup, smudge): the
 # exact-lookup grain mode with the v0.1 defaults (headlight, gamma 2.5, 2 px per texel), unless
 # a test says otherwise. The default strokes mode has its own tests (test_strokes.py).
-PAPER_MODE = dict(grain_mode="paper", light="headlight", gamma=2.5, grain_scale=2.0, reflected_light=0.0)
+PAPER_MODE = dict(grain_mode="paper", light="headlight", gamma=2.5, grain_scale=2.0, reflected_light=0.0,
+                  simplify="off")
 
 
 @pytest.fixture(autouse=True)

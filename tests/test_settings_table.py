@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 
 from charcoal.node_groups import CharcoalSettings, enhance_spec, smudge_spec
+from charcoal.node_groups.charcoal_strokes import strokes_spec
 from charcoal.node_groups.paper_compositor import PaperSettings, paper_spec
 from charcoal.node_groups.settings_table import MATERIAL, PAPER, Setting, animated, markdown_table
 from charcoal.charcoal_addon.batch.options import add_paper_options, add_setting_options, paper_changes, setting_changes
@@ -46,9 +47,12 @@ def inputs(spec):
 
 def test_group_sockets_take_range_and_default_from_the_driving_row():
     groups = {"Charcoal Enhance": inputs(enhance_spec()), "Charcoal Smudge": inputs(smudge_spec()),
-              "Charcoal Paper": inputs(paper_spec())}
+              "Charcoal Strokes": inputs(strokes_spec()), "Charcoal Paper": inputs(paper_spec())}
     driving = [r for r in MATERIAL + PAPER if r.socket]
     assert {r.name for r in animated()} <= {r.name for r in driving}
+    # Reflected light drives a Math node of the material itself (no group input to check).
+    assert [r.name for r in driving if r.node not in groups] == ["reflected_light"]
+    driving = [r for r in driving if r.node in groups]
     for row in driving:
         socket = groups[row.node][row.socket]
         assert (socket.default, socket.min, socket.max) == tuple(row.socket_options().values()), row.name

@@ -92,7 +92,7 @@ def test_panels_poll_and_draw(addon):
         calls = draw(panel, context)
         names = [c[1][0] for c in calls if c[0] in ("prop", "curve")]
         assert "Operator Curve" in names  # the group's curve widget for the curve operator
-        for wanted in ("density", '["charcoal_smudge"]', '["charcoal_grain_scale"]', "grain_space", "light", "stage",
+        for wanted in ("stroke_density", '["charcoal_paper_light"]', '["charcoal_smudge"]', '["charcoal_grain_scale"]', "grain_space", "light", "stage",
                        "enabled"):
             assert wanted in names, wanted
     api.configure(mat, operator="gamma")
@@ -143,7 +143,8 @@ def test_style_operator_needs_a_charcoal_material(addon):
 
     mat = api.apply([bpy.data.objects["Cube"]])
     assert bpy.ops.charcoal.apply_preset(preset="light_sketch") == {"FINISHED"}
-    assert api.settings_of(mat).density == 0.5 and api.settings_of(mat).gamma == 3.5
+    light_sketch = api.PRESETS["light_sketch"]
+    assert api.settings_of(mat).paper_light == light_sketch.paper_light and api.settings_of(mat).gamma == light_sketch.gamma
 
 
 def test_viewport_operators_need_a_3d_view(addon):
@@ -160,7 +161,7 @@ def test_presets_reproduce_their_settings(addon, preset):
     mat = api.apply([addon.data.objects["Cube"]], preset=preset)
     got = api.settings_of(mat).to_dict()
     want = PRESETS[preset].with_pinned_texture().to_dict()  # the CET's operator is fixed when applied
-    for placed in ("object_plane", "object_scale"):  # filled in from the camera when applied
+    for placed in ("object_plane", "object_scale", "zoom_reference"):  # filled in from the camera when applied
         got.pop(placed), want.pop(placed)
     assert got == want
 

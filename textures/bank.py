@@ -22,16 +22,14 @@ from .cet import cet, check_cet_params
 from .operators import Gamma, Operator, operator_from_dict
 from .paper import check_paper_params, paper
 from .png import write_png16, write_png16_rgba
+from .spec_key import params_key as _params_key
+from .sheet import SheetSpec
 from .strokes import check_stroke_params, strokes
 
 __all__ = ["CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "ensure_texture", "spec_from_dict"]
 
 MANIFEST = "bank.json"
 FORMAT_VERSION = 1  # bump when generation changes, so old caches are rebuilt
-
-
-def _params_key(params: dict) -> str:
-    return hashlib.sha256(json.dumps(params, sort_keys=True).encode()).hexdigest()[:8]
 
 
 @dataclass(frozen=True)
@@ -163,8 +161,6 @@ def spec_from_dict(params: dict):
         params["operator"] = operator_from_dict(params["operator"])
         return StrokeSpec(**params)
     if kind == "sheet":
-        from .sheet import SheetSpec  # sheet.py imports the bank's key function
-
         return SheetSpec(**params)
     raise ValueError(f"bank entry kind must be 'cet', 'strokes', 'paper' or 'sheet', got {kind!r}")
 

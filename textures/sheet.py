@@ -25,6 +25,7 @@ import numpy as np
 
 from . import validate
 from .paper import paper_height
+from .spec_key import params_key
 
 __all__ = ["PAPER_TYPES", "PAPER_COLOURS", "PaperType", "sheet_height", "sheet_tooth", "sheet_relief", "sheet_wobble", "SheetSpec",
            "paper_type", "paper_colour"]
@@ -166,9 +167,7 @@ class SheetSpec:
 
     @property
     def name(self) -> str:
-        from .bank import _params_key  # the bank imports this module for spec_from_dict
-
-        return f"sheet_{self.paper_type}_{self.layer}_{_params_key(self.params())}"
+        return f"sheet_{self.paper_type}_{self.layer}_{params_key(self.params())}"
 
     def generate(self) -> np.ndarray:
         if self.layer == "wobble":

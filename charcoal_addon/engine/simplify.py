@@ -7,7 +7,7 @@ enough to be scans (their fine bumps would break every stroke) and leaves modell
 
 from __future__ import annotations
 
-from ...node_groups.smooth_normals import SIMPLIFY, simplify_spec
+from ...node_groups.smooth_normals import simplify_spec
 from .node_builder import ensure_group
 
 MODIFIER = "Charcoal Simplify"
@@ -21,11 +21,6 @@ def wants_simplify(obj, mode: str) -> bool:
     return mode == "on"
 
 
-def _iterations_key(group) -> str:
-    items = [i for i in group.interface.items_tree if i.item_type == "SOCKET" and i.in_out == "INPUT"]
-    return next(i.identifier for i in items if i.name == "Iterations")
-
-
 def update(obj, mode: str, iterations: int) -> bool:
     """Add, update or remove the modifier on `obj`; True if it has one afterwards."""
     modifier = obj.modifiers.get(MODIFIER)
@@ -33,15 +28,11 @@ def update(obj, mode: str, iterations: int) -> bool:
         if modifier is not None:
             obj.modifiers.remove(modifier)
         return False
-    group, _ = ensure_group(simplify_spec())
+    group, _ = ensure_group(simplify_spec(iterations))
     if hasattr(group, "is_modifier"):
         group.is_modifier = True
     if modifier is None:
         modifier = obj.modifiers.new(MODIFIER, "NODES")
     if modifier.node_group != group:
         modifier.node_group = group
-    key = _iterations_key(group)
-    if modifier.get(key) != iterations:
-        modifier[key] = iterations
-        obj.data.update()  # re-evaluate the modifier with the new input
     return True
