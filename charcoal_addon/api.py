@@ -133,11 +133,13 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
         settings = charcoal_material.read_settings(material).updated(**changes).with_pinned_texture()
     except ValueError as error:
         raise CharcoalError(str(error)) from None
-    if "grain_space" in changes:  # the same fallback and framing as apply()
-        users = [o for o in scene.objects if o.type == "MESH" and any(s.material == material for s in o.material_slots)]
-        if users:
-            settings = _resolve_grain_space(settings, users, changes, scene)
+    users = [o for o in scene.objects if o.type == "MESH" and any(s.material == material for s in o.material_slots)]
+    if "grain_space" in changes and users:  # the same fallback and framing as apply()
+        settings = _resolve_grain_space(settings, users, changes, scene)
     charcoal_material.set_settings(material, settings, scene)
+    if {"simplify", "simplify_iterations"} & set(changes):
+        for obj in users:
+            simplify.update(obj, settings.simplify, settings.simplify_iterations)
     return settings
 
 

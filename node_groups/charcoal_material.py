@@ -42,13 +42,16 @@ def _shading_normal(g: Graph, geometry):
     stored = g.add("ShaderNodeAttribute", "Smoothed Normal", {"attribute_type": "GEOMETRY",
                                                               "attribute_name": SMOOTH_NORMAL_ATTRIBUTE})["Vector"]
     world = g.add("ShaderNodeVectorTransform", "Smoothed Normal World",
-                  {"vector_type": "NORMAL", "convert_from": "OBJECT", "convert_to": "WORLD"}, Vector=stored)["Vector"]
-    unit = g.add("ShaderNodeVectorMath", "Smoothed Normal Unit", {"operation": "NORMALIZE"}, Vector=world)["Vector"]
+                  {"vector_type": "VECTOR", "convert_from": "OBJECT", "convert_to": "WORLD"}, Vector=stored)["Vector"]
     length = g.add("ShaderNodeVectorMath", "Smoothed Normal Length", {"operation": "LENGTH"}, Vector=stored)["Value"]
     has = g.math("GREATER_THAN", length, 0.5, name="Has Smoothed Normal")
-    return g.add("ShaderNodeMix", "Shading Normal", {"data_type": "VECTOR", "factor_mode": "UNIFORM",
-                                                     "clamp_factor": True},
-                 Factor_Float=has, A_Vector=geometry["Normal"], B_Vector=unit)["Result_Vector"]
+    # Pick first, normalise after, and transform as a plain vector (a NORMAL transform normalises):
+    # normalising the missing attribute's zero vector gives NaN (4.2, Cycles), and a NaN survives
+    # a mix factor of 0. (Non-uniform object scale bends the smoothed normal slightly.)
+    picked = g.add("ShaderNodeMix", "Pick Normal", {"data_type": "VECTOR", "factor_mode": "UNIFORM",
+                                                    "clamp_factor": True},
+                   Factor_Float=has, A_Vector=geometry["Normal"], B_Vector=world)["Result_Vector"]
+    return g.add("ShaderNodeVectorMath", "Shading Normal", {"operation": "NORMALIZE"}, Vector=picked)["Vector"]
 
 
 def _light_stage(g: Graph, light: str, geometry, normal):

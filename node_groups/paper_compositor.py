@@ -22,7 +22,7 @@ from .settings_table import PAPER, PAPER_NODE, socket_options, table_fields
 from .sheet_compositor import TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE, build_sheet, tiled
 
 PAPER_GROUP = "Charcoal Paper"
-PAPER_VERSION = 3  # 2: Depth's default from the settings table; 3: the sheet (tooth, colour, chalk)
+PAPER_VERSION = 4  # 2: Depth default from the table; 3: the sheet (tooth, colour, chalk); 4: Chalk Amount
 PAPER_IMAGE_NODE = "Paper"
 
 
@@ -52,9 +52,14 @@ class PaperSettings:
     def resolved(self, name: str):
         """A setting's value in effect: coarseness, depth and tooth fall back to the paper type's."""
         fallback = {"coarseness": lambda: self.feature_size, "depth": lambda: self.relief_depth,
-                    "tooth": lambda: self.tooth_share}
+                    "tooth": lambda: self.tooth_share, "chalk": lambda: self.chalk_amount}
         value = getattr(self, name)
         return fallback[name]() if value is None and name in fallback else value
+
+    @property
+    def chalk_amount(self) -> float:
+        """White chalk in the lights: on toned paper only, unless set."""
+        return (0.0 if self.colour in ("white", "cream") else 1.0) if self.chalk is None else self.chalk
 
     @property
     def relief_depth(self) -> float:
@@ -84,7 +89,7 @@ class PaperSettings:
 
     def socket_values(self) -> dict:
         colour = tuple(_srgb_to_linear(c) for c in paper_colour(self.colour)) + (1.0,)
-        return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share,
+        return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share, "Chalk Amount": self.chalk_amount,
                 "Paper Colour": colour, **({"Edges": self.edge_weight} if self.edges else {})}
 
     def to_dict(self) -> dict:

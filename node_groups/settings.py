@@ -130,5 +130,12 @@ PRESETS = {
     "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.7, hatching=0.4, smudge=0.25),  # missile, pig
     # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus).
     "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=1.0),
+    # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
+    # the toned paper itself (its sheet: STYLE_PAPER).
+    "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12),
     "toon": CharcoalSettings(operator="step", levels=2, paper_light=0.9, hatching=0.3, smudge=0.5),  # section 6
 }
+
+
+# The sheet a style is drawn on, where it needs its own (paper settings changes).
+STYLE_PAPER = {"chalk": {"colour": "blue_grey"}}

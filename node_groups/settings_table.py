@@ -247,9 +247,12 @@ PAPER = (
     Setting("tooth", "float", None, hard=(0.0, 1.0), flag="--paper-tooth",
             help="how much of the charcoal (and chalk) the tooth catches (none: the paper type's)",
             section="Paper", label="Tooth"),
+    Setting("chalk", "float", None, hard=(0.0, 1.0), flag="--chalk",
+            help="how strongly the lightest tones become white chalk (none: 1 on grey and blue-grey paper, 0 on "
+            "white and cream)", section="Paper", label="Chalk"),
     Setting("edges", "bool", False, flag="--edges", help="lost-and-found contour from the Normal and Depth passes",
             section="Paper", label="Edges"),
-    Setting("edge_weight", "float", 0.8, hard=(0.0, 1.0), flag="--edge-weight",
+    Setting("edge_weight", "float", 0.9, hard=(0.0, 1.0), flag="--edge-weight",
             help="the contour's darkness on the shadow side", section="Paper", label="Edge Weight"),
     Setting("tile", "size", 512, hard=(2, validate.MAX_SIZE), unit="pixels", help="side of the repeating tile"),
     Setting("seed", "int", 0, hard=(0, 2**31 - 1), help="random seed of the relief"),

@@ -128,6 +128,8 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     tooth = g.input("Tooth", default=0.6, min=0.0, max=1.0, description="How much of the charcoal the tooth catches")
     colour = g.input("Paper Colour", "COLOR", default=(1.0, 1.0, 1.0, 1.0), description="The sheet (scene linear)")
     chalk = g.input("Chalk", default=0.0, min=0.0, max=1.0, description="White chalk (the charcoal_chalk AOV)")
+    chalk_amount = g.input("Chalk Amount", default=0.0, min=0.0, max=1.0,
+                           description="How strongly the lights become chalk (toned paper; 0 on white paper)")
     # Into [0.002, 0.998]: a texel at exactly 1 (8-bit frame images on 4.2) would catch
     # charcoal and chalk even where there is none.
     height = g.math("MULTIPLY_ADD", tiled(g, TOOTH_IMAGE_NODE, "Paper tooth (height tile)"), 0.996, 0.002,
@@ -137,7 +139,8 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     display = linear_to_srgb(g, clamp01(g, luminance, "Clamp Luminance"), "Frame")
     darkness = g.math("SUBTRACT", 1.0, display, name="Darkness")
     charcoal = caught(g, darkness, height, tooth, "Charcoal")
-    chalk_on = caught(g, clamp01(g, chalk, "Clamp Chalk"), height, tooth, "Chalk")
+    chalk_wanted = g.math("MULTIPLY", clamp01(g, chalk, "Clamp Chalk"), chalk_amount, name="Chalk Wanted")
+    chalk_on = caught(g, chalk_wanted, height, tooth, "Chalk")
 
     shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief_grey, name="Shadow"), 2.0, name="Compress Near White")
     bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")

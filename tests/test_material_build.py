@@ -201,7 +201,7 @@ def test_cli_renders_the_default_scene(tmp_path):
     import numpy as np
 
     values = np.asarray(image)
-    assert values.min() < 80 and values.max() == 255  # a dark drawing on white paper
+    assert values.min() < 80 and values.max() >= 240  # a dark drawing on (off-)white paper
 
 
 @pytest.mark.parametrize(

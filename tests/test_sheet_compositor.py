@@ -67,7 +67,7 @@ def test_toned_paper_keeps_its_colour_where_nothing_is_drawn(bpy_module, tmp_pat
 
 def _chalk_material(bpy, value):
     """A tiny hand-made material: grey Emission, and the charcoal_chalk AOV at `value`."""
-    from charcoal.charcoal_addon import compat
+    from charcoal.charcoal_addon.engine import compat
 
     material = bpy.data.materials.new(f"chalk {value}")
     compat.ensure_material_nodes(material)
@@ -102,7 +102,8 @@ def test_white_chalk_on_toned_paper_is_caught_by_the_peaks(bpy_module, tmp_path)
 
 
 def test_aovs_are_registered_once(bpy_module):
-    from charcoal.charcoal_addon import api, sheet
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import sheet
 
     scene, _ = sphere_scene(32, ORTHO, segments=16, rings=8)
     api.add_paper(scene)
@@ -152,7 +153,8 @@ def test_lost_and_found_contour(bpy_module, tmp_path):
 
 
 def test_edges_on_and_off_keep_the_users_graph(bpy_module):
-    from charcoal.charcoal_addon import api, compat
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import compat
 
     scene, _ = sphere_scene(32, ORTHO, segments=16, rings=8)
     tree = compat.compositor_tree(scene)

@@ -93,7 +93,7 @@ def _inside_disc(shape, ortho_scale=2.4, shrink=0.97):
     return centres[None, :] ** 2 + centres[:, None] ** 2 < shrink ** 2
 
 
-@pytest.mark.parametrize("style", ["light_sketch", "lightly_shaded", "smudged", "toon"])
+@pytest.mark.parametrize("style", ["light_sketch", "lightly_shaded", "smudged", "toon", "chalk"])
 def test_blurred_drawing_follows_the_enhanced_shade(lit_sphere, tmp_path, style):
     """Tone: at the stroke scale the drawing's tone rises with C(N.L): the strokes draw the
     shading, not noise over it."""

@@ -153,7 +153,7 @@ def test_viewport_operators_need_a_3d_view(addon):
     assert not bpy.ops.charcoal.playblast.poll()
 
 
-@pytest.mark.parametrize("preset", ["light_sketch", "lightly_shaded", "smudged", "toon"])
+@pytest.mark.parametrize("preset", ["light_sketch", "lightly_shaded", "smudged", "toon", "chalk"])
 def test_presets_reproduce_their_settings(addon, preset):
     from charcoal.charcoal_addon import api
     from charcoal.node_groups import PRESETS

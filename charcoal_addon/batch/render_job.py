@@ -17,6 +17,7 @@ import bpy
 from mathutils import Vector
 
 from ...node_groups import PRESETS, CharcoalSettings
+from ...node_groups import STYLE_PAPER
 from ...node_groups.paper_compositor import PaperSettings
 from .. import api
 from ..engine import compat, paper
@@ -82,7 +83,8 @@ class RenderJob:
         self.paper_settings = None
         if self.paper is not None:
             try:
-                self.paper_settings = PaperSettings().updated(**self.paper)
+                style_paper = STYLE_PAPER.get(self.preset, {})  # e.g. the chalk style's toned paper
+                self.paper_settings = PaperSettings().updated(**{**style_paper, **self.paper})
             except ValueError as error:
                 raise CharcoalError(str(error)) from None
         sources = [s for s in (self.mesh, self.blend) if s is not None] + (["open file"] if self.current_file else [])

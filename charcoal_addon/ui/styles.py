@@ -14,7 +14,7 @@ from pathlib import Path
 
 import bpy
 
-from ...node_groups import PRESETS, CharcoalSettings
+from ...node_groups import PRESETS, STYLE_PAPER, CharcoalSettings
 from .. import api
 from ..engine.texture_cache import ROOT_PACKAGE
 
@@ -77,4 +77,8 @@ def apply(material, name: str) -> CharcoalSettings:
     changes = load(name)
     if "curve" in changes:
         changes["curve"] = tuple(tuple(p) for p in changes["curve"])
-    return api.configure(material, **changes)
+    settings = api.configure(material, **changes)
+    paper = STYLE_PAPER.get(name)
+    if paper and api.paper_settings(bpy.context.scene) is not None:  # the style's sheet, if paper is on
+        api.add_paper(bpy.context.scene, **paper)
+    return settings

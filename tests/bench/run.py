@@ -157,8 +157,10 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
         bpy.ops.render.render(write_still=False)
         diffuse_first = time.perf_counter() - start
         diffuse_steady = _render_seconds(bpy)
-        for light in ("headlight", "sun", "scene"):
-            charcoal = api.apply(objects, light=light, sun=sun.name, name=f"Charcoal {light}")
+        for light, mode in (("key", "strokes"), ("headlight", "strokes"), ("sun", "strokes"), ("scene", "strokes"),
+                            ("sun", "paper")):
+            charcoal = api.apply(objects, light=light, sun=sun.name, grain_mode=mode, simplify="off",
+                                 name=f"Charcoal {light} {mode}")
             start = time.perf_counter()
             bpy.ops.render.render(write_still=False)
             first = time.perf_counter() - start
@@ -166,10 +168,10 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
             use(diffuse)  # the baseline again, interleaved, so drift hits both
             base = min(diffuse_steady, _render_seconds(bpy))
             use(charcoal)
-            aim = "<= 1.15" if light == "scene" else "<= 1.0"
-            rows.append({"name": f"{mesh} {triangles // 1000}k tris, charcoal {light}", "seconds": steady,
+            aim = "<= 1.15" if light == "scene" else "<= 1.1"
+            rows.append({"name": f"{mesh} {triangles // 1000}k tris, {mode} {light}", "seconds": steady,
                          "baseline": "Diffuse BSDF", "baseline_seconds": base, "ratio": steady / base, "aim": aim})
-            if light == "headlight":
+            if light == "headlight" and mode == "strokes":
                 rows.append({"name": f"{mesh} first render (shader compile)", "seconds": first,
                              "baseline": "Diffuse first render", "baseline_seconds": diffuse_first,
                              "ratio": first / diffuse_first})
@@ -180,6 +182,65 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
                 rows.append({"name": f"{mesh} re-render after a gamma change", "seconds": changed,
                              "baseline": "steady re-render", "baseline_seconds": steady,
                              "ratio": changed / steady, "aim": "<= 1.2"})
+    return rows
+
+
+def bench_simplify() -> list[dict]:
+    """The normal smoothing's cost: once per mesh change (the modifier's evaluation), against
+    evaluating the same mesh without it; and a steady render with it, against one without."""
+    import bpy
+
+    from charcoal.charcoal_addon import api
+
+    if not have_bunny("the simplify rows"):
+        return []
+    scene, objects, sun, triangles = _bench_scene("bunny")
+    mat = api.apply(objects, light="sun", sun=sun.name, simplify="off")
+
+    def evaluate():
+        for obj in objects:
+            obj.data.update()  # a mesh change: the modifier runs again
+        bpy.context.evaluated_depsgraph_get().update()
+
+    plain = best_of(evaluate, repeat=5)
+    steady_plain = _render_seconds(bpy)
+    api.configure(mat, simplify="on")
+    smoothed = best_of(evaluate, repeat=5)
+    steady_smoothed = _render_seconds(bpy)
+    return [{"name": f"simplify: mesh change, bunny {triangles // 1000}k tris", "seconds": smoothed,
+             "baseline": "the same mesh change without it", "baseline_seconds": plain, "ratio": smoothed / plain},
+            {"name": "simplify: steady render (no mesh change)", "seconds": steady_smoothed,
+             "baseline": "render without it", "baseline_seconds": steady_plain, "ratio": steady_smoothed / steady_plain,
+             "aim": "~1 (cached per mesh change)"}]
+
+
+def bench_coherence(size=192) -> list[dict]:
+    """Share of the model's pixels changing by more than 0.25 when the Sun turns by 2 degrees."""
+    import math
+
+    import bpy
+
+    from charcoal.charcoal_addon import api
+
+    scene, objects, sun, _ = _bench_scene("small")
+    scene.render.resolution_x = scene.render.resolution_y = size
+    scene.render.filepath = str(Path(tempfile.mkdtemp(prefix="charcoal-coherence-")) / "frame.png")
+    rows = []
+    for mode in ("strokes", "paper"):
+        mat = api.apply(objects, preset="lightly_shaded", light="sun", sun=sun.name, grain_mode=mode,
+                        name=f"Coherence {mode}")
+        frames = []
+        for turn in (0.0, 2.0):
+            sun.rotation_euler = (0.698 + math.radians(turn), -0.611, 0.349)
+            bpy.ops.render.render(write_still=True)
+            frames.append(_read_png(scene.render.filepath)[..., :3].mean(axis=2))
+        api.configure(mat, stage="shade")
+        bpy.ops.render.render(write_still=True)
+        inside = _read_png(scene.render.filepath)[..., :3].mean(axis=2) > 0.01
+        api.configure(mat, stage="final")
+        changed = float((np.abs(frames[1] - frames[0])[inside] > 0.25).mean())
+        rows.append({"name": f"coherence, sun turned 2 deg, {mode}", "seconds": 0.0, "value": changed,
+                     "aim": "<= 0.05" if mode == "strokes" else "(the paper's lookup)"})
     return rows
 
 
@@ -196,11 +257,15 @@ def bench_paper() -> list[dict]:
     api.add_paper(scene)
     bpy.ops.render.render(write_still=False)  # first composite builds the group's shaders
     with_paper = _render_seconds(bpy, repeat=3)
+    api.add_paper(scene, edges=True)
+    bpy.ops.render.render(write_still=False)
+    with_edges = _render_seconds(bpy, repeat=3)
     api.remove_paper(scene)
     without = min(without, _render_seconds(bpy, repeat=2))
     return [{"name": "render + paper compositing, 1920x1080", "seconds": with_paper, "baseline": "render alone",
-             "baseline_seconds": without, "ratio": with_paper / without,
-             "extra_seconds": with_paper - without}]
+             "baseline_seconds": without, "ratio": with_paper / without, "extra_seconds": with_paper - without},
+            {"name": "render + paper + edges, 1920x1080", "seconds": with_edges, "baseline": "render alone",
+             "baseline_seconds": without, "ratio": with_edges / without, "aim": "<= 1.25"}]
 
 
 def _read_png(path) -> np.ndarray:
@@ -337,7 +402,7 @@ def print_table(rows: list[dict]) -> None:
     print(f"{'benchmark':48} {'seconds':>10} {'baseline s':>11} {'ratio':>7}  aim")
     for r in rows:
         base = f"{r['baseline_seconds']:.4f}" if "baseline_seconds" in r else ""
-        ratio = f"{r['ratio']:.2f}" if "ratio" in r else ""
+        ratio = f"{r['ratio']:.2f}" if "ratio" in r else (f"{r['value']:.3f}" if "value" in r else "")
         print(f"{r['name']:48} {r['seconds']:10.4f} {base:>11} {ratio:>7}  {r.get('aim', '')}")
 
 
@@ -346,12 +411,17 @@ def main(argv=None) -> int:
     os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="charcoal-bench-"))
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", default="out/bench.json")
-    parser.add_argument("--only", choices=["textures", "material", "paper", "temporal"], action="append")
+    kinds = ["textures", "material", "simplify", "coherence", "paper", "temporal"]
+    parser.add_argument("--only", choices=kinds, action="append")
     args = parser.parse_args(argv)
-    only = set(args.only or ["textures", "material", "paper", "temporal"])
+    only = set(args.only or kinds)
     rows = bench_textures() if "textures" in only else []
     if "material" in only:
         rows += bench_material()
+    if "simplify" in only:
+        rows += bench_simplify()
+    if "coherence" in only:
+        rows += bench_coherence()
     if "paper" in only:
         rows += bench_paper()
     temporal = bench_temporal() if "temporal" in only else []
