@@ -44,10 +44,10 @@ class PaperType:
 
 
 PAPER_TYPES = {
-    "smooth": PaperType(0.7, 0.0, 0.0, 0.0, depth=0.03, tooth=0.35),  # bristol
-    "medium": PaperType(1.0, 0.0, 0.0, 0.0, depth=0.05, tooth=0.6),  # ordinary drawing paper
-    "rough": PaperType(1.1, 0.6, 0.0, 0.0, depth=0.08, tooth=0.85),  # charcoal paper
-    "laid": PaperType(1.0, 0.0, 0.9, 5.0, depth=0.05, tooth=0.65),  # Ingres-type laid paper
+    "smooth": PaperType(0.7, 0.0, 0.0, 0.0, depth=0.03, tooth=0.25),  # bristol
+    "medium": PaperType(1.0, 0.0, 0.0, 0.0, depth=0.05, tooth=0.4),  # ordinary drawing paper
+    "rough": PaperType(1.1, 0.6, 0.0, 0.0, depth=0.08, tooth=0.65),  # charcoal paper
+    "laid": PaperType(1.0, 0.0, 0.9, 5.0, depth=0.05, tooth=0.45),  # Ingres-type laid paper
 }
 
 # Display (sRGB) colours of the sheet: off-white, warm cream, and two toned papers for chalk.

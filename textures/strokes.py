@@ -35,7 +35,6 @@ import math
 import numpy as np
 
 from . import validate
-from .filters import gaussian_blur
 from .operators import Operator
 
 __all__ = ["strokes", "stroke_field", "check_stroke_params", "CHANNELS"]
@@ -76,6 +75,14 @@ def _rank(values: np.ndarray, rng: np.random.Generator) -> np.ndarray:
         start = 1.0 - n / flat.size  # the fraction no stroke touches never turns dark
         out[covered] = start + (1.0 - start) * ranks
     return out.reshape(values.shape)
+
+
+def _directional_blur(field: np.ndarray, along: float, across: float) -> np.ndarray:
+    """A Gaussian blur of a tiling field, sigma `along` u and `across` v (texels), by FFT."""
+    fy = np.fft.fftfreq(field.shape[0])[:, None]
+    fx = np.fft.rfftfreq(field.shape[1])[None, :]
+    gain = np.exp(-2.0 * math.pi ** 2 * ((fx * along) ** 2 + (fy * across) ** 2))
+    return np.fft.irfft2(np.fft.rfft2(field) * gain, s=field.shape).astype(np.float32)
 
 
 def stroke_field(
@@ -163,6 +170,7 @@ def strokes(
     broad = stroke_field(operator, density * 0.8, width, height, min(length * 2.2, min(width, height) / 4.0),
                          thickness * 2.0, 14.0, angle_spread, 0.7, seed + 2)
     # Rubbed: the fine strokes blurred across a few texels, re-ranked so it still nests.
-    rubbed = gaussian_blur(fine, max(0.8, thickness * 0.5), wrap_rows=True, wrap_cols=True)
+    # Smeared along the strokes (a finger drags charcoal the way it was laid), little across.
+    rubbed = _directional_blur(fine, along=thickness * 2.5, across=max(0.8, thickness * 0.5))
     rubbed = operator.apply_unit(_rank(rubbed + 1e-6, np.random.default_rng(seed + 3))).astype(np.float32)
     return np.stack([fine, cross, broad, rubbed], axis=-1)
