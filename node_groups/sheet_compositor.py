@@ -120,7 +120,9 @@ def build_edges(g: Graph, darkness, tooth_height, tooth):
         lightness = pass_light if lightness is None else g.math("MULTIPLY", lightness, pass_light,
                                                                 name=f"Passes To {i}")
     line = g.math("SUBTRACT", 1.0, lightness, name="Line")
-    return caught(g, line, tooth_height, tooth, "Line")
+    # A line is the stick's edge dragged over the paper: all of it lands on the tooth (whatever
+    # the sheet's tooth share), so a faint, lost line breaks into the peaks.
+    return caught(g, line, tooth_height, 1.0, "Line")
 
 
 def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = False):
