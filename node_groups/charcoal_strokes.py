@@ -23,7 +23,7 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 1
+STROKES_VERSION = 3  # 2: chalk laid in strokes; 3: softer chalk, sharper regions
 
 
 def _unit(g: Graph, operation: str, a, b, c=None, name: str = "", label: str = ""):
@@ -69,7 +69,7 @@ def strokes_spec():
     tone = _unit(g, "DIVIDE", enhanced, paper_light, name="Tone", label="Tone (1 = bare paper)")
     sharp = g.math("DIVIDE", 1.0, softness, name="Sharpness")
     # Region masks: the noise is near 0.5 on average; a steep ramp makes patches, not a blend.
-    direction = _unit(g, "MULTIPLY_ADD", regions["Red"], 8.0, -3.5, name="Direction Region")
+    direction = _unit(g, "MULTIPLY_ADD", regions["Red"], 12.0, -5.5, name="Direction Region")
     broad_region = _unit(g, "MULTIPLY_ADD", regions["Green"], 5.0, -2.3, name="Broad Region")
     main = g.mix(direction, fields["Red"], fields["Green"], name="Main Field")
     other = g.mix(direction, fields["Green"], fields["Red"], name="Other Field")
@@ -112,8 +112,12 @@ def strokes_spec():
                                                   smudge_depth, name="Smudge Darkening"), name="Smudge Shade")
 
     # White chalk (on toned paper) where the shade is above the paper light: 0 at it, 1 at full light.
-    chalk = _unit(g, "DIVIDE", g.math("SUBTRACT", enhanced, paper_light, name="Above Paper Light"),
-                  g.math("SUBTRACT", 1.0001, paper_light, name="Light Range"), name="Chalk")
+    light = _unit(g, "DIVIDE", g.math("SUBTRACT", enhanced, paper_light, name="Above Paper Light"),
+                  g.math("SUBTRACT", 1.0001, paper_light, name="Light Range"), name="Chalk Light")
+    # Laid in strokes like the charcoal (the other direction's field, nested the same way): the
+    # lighter the passage, the more chalk strokes, all of them at full light.
+    chalk = _mark(g, other, g.math("SUBTRACT", 1.0, light, name="Chalk Tone"),
+                  g.math("MULTIPLY", sharp, 0.4, name="Chalk Sharpness"), "Chalk")
 
     g.output("Strokes", strokes)
     g.output("Rubbed", rubbed_value)

@@ -250,7 +250,7 @@ PAPER = (
     Setting("chalk", "float", None, hard=(0.0, 1.0), flag="--chalk",
             help="how strongly the lightest tones become white chalk (none: 1 on grey and blue-grey paper, 0 on "
             "white and cream)", section="Paper", label="Chalk"),
-    Setting("edges", "bool", False, flag="--edges", help="lost-and-found contour from the Normal and Depth passes",
+    Setting("edges", "bool", True, flag="--edges", help="lost-and-found contour from the Normal and Depth passes",
             section="Paper", label="Edges"),
     Setting("edge_weight", "float", 0.9, hard=(0.0, 1.0), flag="--edge-weight",
             help="the contour's darkness on the shadow side", section="Paper", label="Edge Weight"),

@@ -120,9 +120,9 @@ def build_edges(g: Graph, darkness, tooth_height, tooth):
         lightness = pass_light if lightness is None else g.math("MULTIPLY", lightness, pass_light,
                                                                 name=f"Passes To {i}")
     line = g.math("SUBTRACT", 1.0, lightness, name="Line")
-    # A line is the stick's edge dragged over the paper: all of it lands on the tooth (whatever
+    # A line is the stick's edge dragged over the paper: most of it lands on the tooth (more than
     # the sheet's tooth share), so a faint, lost line breaks into the peaks.
-    return caught(g, line, tooth_height, 1.0, "Line")
+    return caught(g, line, tooth_height, 0.8, "Line")
 
 
 def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = False):

@@ -133,7 +133,7 @@ def test_lost_and_found_contour(bpy_module, tmp_path):
     sun = bpy_module.context.active_object
     sun.rotation_euler = sun_rotation_towards((-1.0, 0.0, 0.35))
     api.apply([sphere], preset="lightly_shaded", light="sun", sun=sun.name)
-    api.add_paper(scene)
+    api.add_paper(scene, edges=False)
     without = render(tmp_path, "no_edges", scene)
     api.add_paper(scene, edges=True)
     assert scene.view_layers[0].use_pass_normal and scene.view_layers[0].use_pass_z
@@ -159,7 +159,7 @@ def test_edges_on_and_off_keep_the_users_graph(bpy_module):
     scene, _ = sphere_scene(32, ORTHO, segments=16, rings=8)
     tree = compat.compositor_tree(scene)
     output = compat.compositor_output(tree)
-    api.add_paper(scene)
+    api.add_paper(scene, edges=False)
     paper = tree.nodes["Charcoal Paper"]
     assert "Normal" not in paper.inputs  # no contour nodes, no cost, without edges
     for edges in (True, False, True):

@@ -96,7 +96,8 @@ def _cmd_build(args) -> int:
     return 0
 
 
-GALLERY_STYLES = ("light_sketch", "lightly_shaded", "smudged")
+GALLERY_STYLES = ("light_sketch", "lightly_shaded", "smudged", "toon", "chalk")
+GALLERY_PAPERS = ("smooth", "medium", "rough", "laid")
 GALLERY_MODELS = {"teapot": "teapot.obj", "bunny": "stanford-bunny.obj"}
 
 
@@ -106,14 +107,17 @@ def _cmd_gallery(args) -> int:
 
     out = Path(args.out)
     jobs = [RenderJob(mesh=None, output=out / f"default_{style}.png", preset=style, resolution=(480, 360),
-                      samples=args.samples, light="sun") for style in ("smudged", "light_sketch")]
+                      samples=args.samples) for style in ("smudged", "light_sketch")]
+    # One picture per paper type (the built-in scene, lightly shaded).
+    jobs += [RenderJob(mesh=None, output=out / f"paper_{kind}.png", preset="lightly_shaded", resolution=(480, 360),
+                       samples=args.samples, paper={"paper_type": kind}) for kind in GALLERY_PAPERS]
     models = Path(args.models) if args.models else None
     for name, file in GALLERY_MODELS.items() if models else ():
         if not (models / file).is_file():
             print(f"charcoal: gallery: no {file} in {models}; skipped")
             continue
         jobs += [RenderJob(mesh=str(models / file), output=out / f"{name}_{style}.png", preset=style,
-                           resolution=(400, 320), samples=args.samples, light="sun") for style in GALLERY_STYLES]
+                           resolution=(400, 320), samples=args.samples) for style in GALLERY_STYLES]
     for i, job in enumerate(jobs, 1):
         print(f"charcoal: gallery {i} of {len(jobs)}: {run_render_job(job).name}", flush=True)
     with tempfile.TemporaryDirectory() as folder:
@@ -133,7 +137,7 @@ def _cmd_demo(args) -> int:
 
     for preset in ("smudged", "light_sketch"):
         job = RenderJob(mesh=None, output=out / f"default_{preset}.png", preset=preset, resolution=(640, 480),
-                        samples=8, light="sun", paper={})
+                        samples=8, paper={})
         print(f"charcoal: wrote {run_render_job(job)}")
     return 0
 
