@@ -17,10 +17,10 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import camera, colour, compat, material as charcoal_material, paper as charcoal_paper, simplify
+from .engine import camera, colour, compat, material as charcoal_material, originals, paper as charcoal_paper, simplify
 from .engine.messages import CharcoalError, info, warn
 
-__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
+__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
 
 DEFAULT_NAME = "Charcoal"
 
@@ -109,7 +109,9 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     charcoal_material.check(chosen)  # fail before creating anything
     mat = _material_named(name) or bpy.data.materials.new(name)
     charcoal_material.set_settings(mat, chosen, scene)
+    originals.record_view(scene)  # the first apply's settings: remove() puts them back
     for obj in meshes:
+        originals.record(obj)  # before the slots change; kept from the first apply on
         _assign(obj, mat)
         simplify.update(obj, chosen.simplify, chosen.simplify_iterations)
     message = colour.use_display_values(scene)
@@ -122,6 +124,67 @@ def apply_each(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, s
     """Like apply(), but one material per object ("<name>.<object>"), for per-object styles."""
     meshes = _meshes(objects)
     return [apply([o], settings, preset=preset, name=f"{name}.{o.name}", scene=scene, **changes) for o in meshes]
+
+
+def _objects(objects) -> list:
+    if objects is None:
+        objects = bpy.context.selected_objects
+    if isinstance(objects, bpy.types.Object):
+        objects = [objects]
+    objects = list(objects)
+    for obj in objects:
+        if not isinstance(obj, bpy.types.Object):
+            raise CharcoalError(f"objects must be Blender objects, got {obj!r}")
+    return objects
+
+
+def _take_off(obj) -> bool:
+    if obj.type != "MESH" or obj.library is not None or obj.data.library is not None:
+        return False
+    if not originals.restore(obj) and originals.uses_charcoal(obj):
+        # Applied before originals were recorded (v0.1): nothing to go back to, so empty the slots.
+        for slot in obj.material_slots:
+            if charcoal_material.is_charcoal(slot.material):
+                slot.material = None
+        info(f"{obj.name!r}: no record of its materials from before Charcoal; its slots are left empty")
+    simplify.update(obj, "off", 0)
+    return True
+
+
+def _finish_scene(scene) -> None:
+    """The last charcoal object of `scene` gone: its view settings back, the paper off."""
+    if not any(originals.uses_charcoal(o) for o in scene.objects):
+        originals.restore_view(scene)
+        charcoal_paper.remove(scene)
+
+
+def remove(objects=None, *, scene=None) -> int:
+    """Take Charcoal off the objects: each slot gets back the material it had before the first
+    apply. When the scene has no charcoal object left its view transform, look, exposure and
+    gamma come back and the paper comes off; Charcoal's materials, node groups and images that
+    nothing uses are removed. Returns how many objects were restored."""
+    scene = scene or bpy.context.scene
+    objects = _objects(objects)
+    count = sum(_take_off(obj) for obj in objects)
+    _finish_scene(scene)
+    originals.purge()
+    return count
+
+
+def has_charcoal(obj) -> bool:
+    """True for an object that shows a Charcoal material or keeps a record of its originals."""
+    return isinstance(obj, bpy.types.Object) and obj.type == "MESH" and (
+        originals.uses_charcoal(obj) or originals.has_record(obj))
+
+
+def remove_all() -> int:
+    """remove() for every object and scene of the file: the file as it was before Charcoal."""
+    objects = [o for o in bpy.data.objects if o.type == "MESH" and (originals.has_record(o) or originals.uses_charcoal(o))]
+    count = sum(_take_off(obj) for obj in objects)
+    for scene in bpy.data.scenes:
+        _finish_scene(scene)
+    originals.purge()
+    return count
 
 
 def configure(material, scene=None, **changes) -> CharcoalSettings:

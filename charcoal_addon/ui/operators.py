@@ -83,6 +83,24 @@ class CHARCOAL_OT_apply_material(_Polled, bpy.types.Operator):
         return {"FINISHED"}
 
 
+class CHARCOAL_OT_remove_material(_Polled, bpy.types.Operator):
+    """Take Charcoal off the selected objects: their own materials and the scene's view come back"""
+
+    bl_idname = "charcoal.remove_material"
+    bl_label = "Remove Charcoal"
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def unavailable(cls, context):
+        return "" if any(api.has_charcoal(o) for o in context.selected_objects) else "No selected object has Charcoal"
+
+    @reports_errors
+    def execute(self, context):
+        count = api.remove([o for o in context.selected_objects if api.has_charcoal(o)], scene=context.scene)
+        self.report({"INFO"}, f"Charcoal removed from {count} object(s); their materials are back")
+        return {"FINISHED"}
+
+
 class _NeedsCharcoalMaterial(_Polled):
     @classmethod
     def unavailable(cls, context):
@@ -180,6 +198,7 @@ def menu_entry(self, context):
     """In Object > Charcoal, so F3 search finds the operators (it searches menus)."""
     self.layout.separator()
     self.layout.operator("charcoal.apply_material", icon="MATERIAL")
+    self.layout.operator("charcoal.remove_material", icon="X")
     self.layout.operator("charcoal.paper", text="Add Charcoal Paper").action = "ADD"
 
 
@@ -242,6 +261,6 @@ class CHARCOAL_OT_playblast(_ViewportRender, bpy.types.Operator):
         return {"FINISHED"}
 
 
-classes = (CHARCOAL_OT_apply_material, CHARCOAL_OT_apply_preset, CHARCOAL_OT_style_load, CHARCOAL_OT_style_save,
+classes = (CHARCOAL_OT_apply_material, CHARCOAL_OT_remove_material, CHARCOAL_OT_apply_preset, CHARCOAL_OT_style_load, CHARCOAL_OT_style_save,
            CHARCOAL_OT_style_remove, CHARCOAL_MT_styles, CHARCOAL_OT_paper, CHARCOAL_OT_preview,
            CHARCOAL_OT_playblast)

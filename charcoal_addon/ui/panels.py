@@ -49,6 +49,7 @@ def draw_settings(layout, context) -> None:
     row = layout.row(align=True)
     row.operator("charcoal.apply_material", icon="MATERIAL").shared = True
     row.operator("charcoal.apply_material", text="One Each").shared = False
+    row.operator("charcoal.remove_material", text="", icon="X")
     material = active_charcoal_material(context)
     if material is None:
         layout.label(text="Select meshes and apply Charcoal", icon="INFO")
