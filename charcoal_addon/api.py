@@ -17,10 +17,10 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import camera, colour, compat, material as charcoal_material, originals, paper as charcoal_paper, simplify
+from .engine import camera, colour, compat, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
 from .engine.messages import CharcoalError, info, warn
 
-__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
+__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
 
 DEFAULT_NAME = "Charcoal"
 
@@ -266,12 +266,12 @@ def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE
     path = Path(filepath).expanduser().resolve()
     if path.suffix.lower() != ".png" or "#" in path.name:
         raise CharcoalError(f"render writes a .png without '#' in its name, got {path.name}")
-    if not path.parent.is_dir():
-        raise CharcoalError(f"output folder {path.parent} does not exist")
+    output.check_writable(path.parent, create=False)
     if resolution is not None:
         width, height = check_resolution(resolution)
     if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or not 1 <= samples <= 4096):
         raise CharcoalError(f"samples must be a whole number in [1, 4096], got {samples!r}")
+    check_geometry(scene)
     render_settings = scene.render
     render_settings.engine = compat.eevee_engine() if engine == "EEVEE" else "CYCLES"
     if resolution is not None:
@@ -283,6 +283,39 @@ def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE
         else:
             scene.cycles.samples = int(samples)
     render_settings.image_settings.file_format = "PNG"
-    render_settings.filepath = str(path)
-    bpy.ops.render.render(write_still=True, scene=scene.name)
+    # Written under a temporary name and renamed when whole: a failed render leaves no file.
+    partial = output.partial_path(path)
+    try:
+        _render_still(scene, partial)
+        if not partial.is_file():
+            raise CharcoalError(f"the render wrote no file {path.name}")
+        output.finish(partial, path)
+    finally:
+        output.discard(partial)
     return path
+
+
+def _render_still(scene, path: Path) -> None:
+    scene.render.filepath = str(path)
+    scene.render.use_file_extension = True  # the name already ends in .png: nothing is added
+    bpy.ops.render.render(write_still=True, scene=scene.name)
+
+
+def check_output(filepath, *, create=True) -> Path:
+    """The resolved PNG path if a render can be written there (its folder made if `create`);
+    CharcoalError else. For batch runs, before the first frame."""
+    path = Path(filepath).expanduser().resolve()
+    if path.suffix.lower() != ".png":
+        raise CharcoalError(f"output must be a .png file, got {path.name}")
+    output.check_writable(path.parent, create=create)
+    return path
+
+
+def check_geometry(scene=None) -> None:
+    """CharcoalError naming the first mesh to render with non-finite vertex coordinates."""
+    scene = scene or bpy.context.scene
+    shown = [o for o in scene.objects if o.type == "MESH" and not o.hide_render]
+    if scene == bpy.context.scene:  # the evaluated meshes: shape keys and modifiers applied
+        depsgraph = bpy.context.evaluated_depsgraph_get()
+        shown = [o.evaluated_get(depsgraph) for o in shown]
+    output.check_finite(shown)

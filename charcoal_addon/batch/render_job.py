@@ -95,9 +95,7 @@ class RenderJob:
             raise CharcoalError(f"--blend needs a .blend file, got {Path(self.blend).name}")
         if self.collection is not None and self.blend is None and not self.current_file:
             raise CharcoalError("--collection selects meshes of a .blend (--blend or --current-file)")
-        self.output = Path(self.output).expanduser().resolve()
-        if self.output.suffix.lower() != ".png":
-            raise CharcoalError(f"output must be a .png file, got {self.output.name}")
+        self.output = api.check_output(self.output)  # made and probed now, before any work
         if not 1 <= int(self.samples) <= 4096:
             raise CharcoalError(f"samples must be in [1, 4096], got {self.samples}")
         if self.turntable is not None and not 2 <= self.turntable <= 3600:
@@ -207,7 +205,8 @@ def run_render_job(job: RenderJob) -> Path:
     api.apply(objects, settings, scene=scene)
     if job.paper_settings is not None:
         api.add_paper(scene, **job.paper_settings.to_dict())
-    job.output.parent.mkdir(parents=True, exist_ok=True)
+    api.check_output(job.output)  # still writable now the scene is built
+    api.check_geometry(scene)
     try:
         if not job.is_sequence:
             return api.render(job.output, scene=scene, samples=job.samples)
@@ -227,7 +226,12 @@ def render_sequence(job: RenderJob, scene) -> Path:
     for i, frame in enumerate(range(first, last + 1), 1):
         began = time.perf_counter()
         scene.frame_set(frame)
-        paths.append(api.render(frame_path(job.output, frame), scene=scene, samples=job.samples))
+        try:
+            paths.append(api.render(frame_path(job.output, frame), scene=scene, samples=job.samples))
+        except (CharcoalError, RuntimeError, OSError) as error:
+            done = f"frames {first}-{frame - 1} are written" if frame > first else "no frame was written"
+            raise CharcoalError(f"frame {frame} ({i} of {count}) failed: {(str(error).strip().splitlines() or [type(error).__name__])[-1]}; "
+                                f"{done}, none for {frame}") from None
         spent = time.perf_counter() - began
         average = (time.perf_counter() - start) / i
         print(f"charcoal: frame {i} of {count} (#{frame}) in {spent:.2f} s, {average:.2f} s/frame, "
