@@ -6,7 +6,7 @@ PY313 ?= $(PYENV_ROOT)/versions/3.13.0/bin/python
 PY311 ?= $(PYENV_ROOT)/versions/3.11.7/bin/python
 BPY_NEW ?= 5.3.0
 BPY_OLD ?= 4.2.23
-DEPS = numpy pillow pytest
+DEPS = numpy pillow pytest hypothesis
 
 .PHONY: demo test test-new test-old bench build venvs clean gallery
 

@@ -25,11 +25,19 @@ __all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "pa
 DEFAULT_NAME = "Charcoal"
 
 
+def _scene(scene):
+    if scene is None:
+        return bpy.context.scene
+    if not isinstance(scene, bpy.types.Scene):
+        raise CharcoalError(f"scene must be a Blender scene, got {scene!r}")
+    return scene
+
+
 def _settings(settings=None, preset=None, changes=None) -> CharcoalSettings:
     if settings is not None and preset is not None:
         raise CharcoalError("give settings or preset, not both")
     if preset is not None:
-        if preset not in PRESETS:
+        if not isinstance(preset, str) or preset not in PRESETS:
             raise CharcoalError(f"preset must be one of {', '.join(PRESETS)}; got {preset!r}")
         settings = PRESETS[preset]
     try:
@@ -90,6 +98,9 @@ def _assign(obj, mat) -> None:
 
 
 def _material_named(name: str):
+    # Blender names hold at most 63 bytes (longer ones are cut, and would not be found again).
+    if not isinstance(name, str) or not name.strip() or len(name.encode()) > 63:
+        raise CharcoalError(f"material name must be text of 1 to 63 bytes, got {name!r}")
     mat = bpy.data.materials.get(name)
     if mat is not None and mat.library is not None:
         raise CharcoalError(f"material {name!r} is linked from {mat.library.filepath}: left untouched")
@@ -103,8 +114,9 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     single settings (gamma=3.0, smudge=0.5, ...). Non-mesh objects are skipped with a message.
     Applying the same settings again changes nothing.
     """
-    scene = scene or bpy.context.scene
+    scene = _scene(scene)
     meshes = _meshes(objects)
+    _material_named(name)  # a bad name fails before the framing is computed
     chosen = _resolve_grain_space(_settings(settings, preset, changes), meshes, changes, scene)
     charcoal_material.check(chosen)  # fail before creating anything
     mat = _material_named(name) or bpy.data.materials.new(name)
@@ -209,8 +221,11 @@ def add_paper(scene=None, **changes):
 
     changes: strength (0..1), coarseness (pixels), light_angle (degrees), depth (0..1), tile.
     """
-    scene = scene or bpy.context.scene
+    scene = _scene(scene)
     current = charcoal_paper.read_settings(scene) or PaperSettings()
+    unknown = sorted(repr(k) for k in set(changes) - set(current.to_dict()))
+    if unknown:  # named here, quoted: a name may hold anything
+        raise CharcoalError(f"unknown paper setting(s) {', '.join(unknown)}; known: {', '.join(current.to_dict())}")
     try:
         settings = current.updated(**changes)
     except ValueError as error:

@@ -46,7 +46,7 @@ class CharcoalSettings:
         if not isinstance(data, dict):
             raise ValueError(f"settings must be a dict, got {data!r}")
         known = {f.name for f in fields(cls)}
-        unknown = sorted(set(data) - known)
+        unknown = sorted(repr(k) for k in set(data) - known)  # repr: a name may hold a newline
         if unknown:
             raise ValueError(f"unknown setting(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}")
         data = dict(data)
@@ -63,7 +63,7 @@ class CharcoalSettings:
     def updated(self, **changes) -> "CharcoalSettings":
         """A copy with `changes` applied (validated; unknown names are an error)."""
         known = {f.name for f in fields(self)}
-        unknown = sorted(set(changes) - known)
+        unknown = sorted(repr(k) for k in set(changes) - known)  # repr: a name may hold a newline
         if unknown:
             raise ValueError(f"unknown setting(s) {', '.join(unknown)}; known: {', '.join(sorted(known))}")
         return replace(self, **changes)
