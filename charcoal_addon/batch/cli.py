@@ -191,15 +191,23 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+LINE_BREAKS = "\n\r\x0b\x0c\x1c\x1d\x1e\x85\u2028\u2029"  # what str.splitlines() breaks at
+
+
+def one_line(text) -> str:
+    """`text` with its line breaks escaped: input echoed in a message must not split it."""
+    return "".join(repr(c)[1:-1] if c in LINE_BREAKS else c for c in str(text).strip())
+
+
 def main(argv=None) -> int:
     try:
         args = build_parser().parse_args(argv)
         return args.run(args)
     except CommandError as error:
-        print(f"charcoal: error: {error}", file=sys.stderr)
+        print(f"charcoal: error: {one_line(error)}", file=sys.stderr)
         return EXIT_USAGE
     except ValueError as error:  # CharcoalError and the engine's own validation
-        print(f"charcoal: error: {error}", file=sys.stderr)
+        print(f"charcoal: error: {one_line(error)}", file=sys.stderr)
         return EXIT_USAGE
     except ModuleNotFoundError as error:
         if error.name not in ("bpy", "bl_pkg", "mathutils"):
@@ -213,7 +221,7 @@ def main(argv=None) -> int:
     except Exception as error:  # a bug, not bad input: one line unless asked for the trace
         if os.environ.get("CHARCOAL_DEBUG"):
             raise
-        print(f"charcoal: internal error: {type(error).__name__}: {error} (set CHARCOAL_DEBUG=1 for "
+        print(f"charcoal: internal error: {type(error).__name__}: {one_line(error)} (set CHARCOAL_DEBUG=1 for "
               f"the traceback)", file=sys.stderr)
         return 1
 

@@ -19,6 +19,7 @@ from .. import api
 from ..engine.texture_cache import ROOT_PACKAGE
 
 PLACEMENT = ("grain_space", "uv_map", "object_plane", "object_scale", "light", "sun")
+MAX_BYTES = 64 * 1024  # a style is a few hundred bytes: anything far larger is not one
 NAME = re.compile(r"^[\w][\w \-]{0,62}$")
 
 
@@ -58,10 +59,14 @@ def load(name: str) -> dict:
         return look(PRESETS[name])
     path = folder() / f"{_checked(name)}.json"
     try:
+        if path.stat().st_size > MAX_BYTES:
+            raise ValueError(f"larger than {MAX_BYTES // 1024} KiB")
         data = json.loads(path.read_text())
         CharcoalSettings.from_dict(data)  # validate before anything changes
-    except (OSError, ValueError, TypeError) as error:
-        raise api.CharcoalError(f"style {name!r} cannot be read: {error}") from None
+    except (OSError, ValueError, TypeError, RecursionError) as error:  # RecursionError: nesting too deep
+        text = str(error) if not isinstance(error, RecursionError) else "nested too deeply"
+        text = " ".join(text.split())  # one line, however the file was written
+        raise api.CharcoalError(f"style {name!r} cannot be read: {text[:200]}{'...' if len(text) > 200 else ''}") from None
     return data
 
 
