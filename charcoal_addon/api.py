@@ -167,7 +167,7 @@ def _finish_scene(scene) -> None:
     """The last charcoal object of `scene` gone: its view settings back, the paper off."""
     if not any(originals.uses_charcoal(o) for o in scene.objects):
         originals.restore_view(scene)
-        charcoal_paper.remove(scene)
+        remove_paper(scene)
 
 
 def remove(objects=None, *, scene=None) -> int:
@@ -213,6 +213,7 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
         if users:
             settings = _resolve_grain_space(settings, users, changes, scene)
     charcoal_material.set_settings(material, settings, scene)
+    originals.purge(kinds=("images",))  # a texture swapped out is dropped, not left to pile up
     return settings
 
 
@@ -230,14 +231,20 @@ def add_paper(scene=None, **changes):
         settings = current.updated(**changes)
     except ValueError as error:
         raise CharcoalError(str(error)) from None
+    originals.record_compositor(scene)  # remove_paper() takes away a compositor the paper brought
     charcoal_paper.add(scene, settings)
     return settings
 
 
 def remove_paper(scene=None) -> bool:
     """Take the paper off; the compositor links are restored. False if there was none."""
-    scene = scene or bpy.context.scene
-    return charcoal_paper.remove(scene)
+    scene = _scene(scene)
+    removed = charcoal_paper.remove(scene)
+    if removed:
+        originals.restore_compositor(scene)
+        if not any(charcoal_paper.read_settings(s) for s in bpy.data.scenes):
+            charcoal_paper.remove_handler()  # 4.2's render_pre refresh: no paper left to refresh
+    return removed
 
 
 def paper_settings(scene=None):

@@ -1,6 +1,8 @@
 """Remove Charcoal gives the file back: slots, the user's materials and the view settings as
 they were before the first apply, through save and reopen, re-applies and shared meshes."""
 
+import warnings
+
 import pytest
 
 from charcoal.charcoal_addon import api
@@ -51,6 +53,10 @@ def snapshot(bpy) -> dict:
                                for i, s in enumerate(obj.material_slots)]
     scene = bpy.context.scene
     view = scene.view_settings
+    with warnings.catch_warnings():  # 5.3 deprecates compositing_node_group
+        warnings.simplefilter("ignore", DeprecationWarning)
+        compositor = (getattr(scene, "compositing_node_group", None), scene.use_nodes, scene.render.use_compositing)
+    slots["<compositor>"] = [str(c) for c in compositor]
     # Materials in use: Blender itself drops unused ones (the start-up file's) on save.
     return {"slots": slots, "materials": sorted(m.name for m in bpy.data.materials if m.users),
             "view": (view.view_transform, view.look, round(view.exposure, 6), round(view.gamma, 6),

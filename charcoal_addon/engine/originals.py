@@ -10,12 +10,16 @@ record: remove() always returns to the state before the first apply.
 
 from __future__ import annotations
 
+import warnings
+
 import bpy
 
+from . import compat
 from .node_builder import VERSION_KEY
 
 RECORD_KEY = "charcoal_originals"  # on meshes and objects
 VIEW_KEY = "charcoal_view"  # on scenes
+MADE_COMPOSITOR_KEY = "charcoal_made_compositor"  # on scenes: the paper brought the compositor
 VIEW_FIELDS = ("view_transform", "look", "exposure", "gamma")
 # Made by Charcoal: materials with this key, groups with VERSION_KEY, images with these keys.
 MATERIAL_KEY = "charcoal_settings"
@@ -49,6 +53,28 @@ def record_view(scene) -> None:
     view = scene.view_settings
     scene[VIEW_KEY] = {**{name: getattr(view, name) for name in VIEW_FIELDS},
                        "display_device": scene.display_settings.display_device}
+
+
+def record_compositor(scene) -> None:
+    """Before the paper goes on: note whether the scene had a compositor of its own."""
+    if compat.compositor_tree(scene, create=False) is None:
+        scene[MADE_COMPOSITOR_KEY] = True
+
+
+def restore_compositor(scene) -> bool:
+    """After the paper came off: take away the compositor it brought (5.x: its node group;
+    4.x: Use Nodes off again). True if there was one."""
+    if not scene.pop(MADE_COMPOSITOR_KEY, False):
+        return False
+    with warnings.catch_warnings():  # 5.3 deprecates compositing_node_group (still used until 6.0)
+        warnings.simplefilter("ignore", DeprecationWarning)
+        if "compositing_node_group" in scene.bl_rna.properties:
+            tree, scene.compositing_node_group = scene.compositing_node_group, None
+            if tree is not None and tree.users == 0:
+                bpy.data.node_groups.remove(tree)
+        else:
+            scene.use_nodes = False
+    return True
 
 
 def has_record(obj) -> bool:
@@ -124,9 +150,9 @@ def uses_charcoal(obj) -> bool:
     return obj.type == "MESH" and any(_is_charcoal(s.material) for s in obj.material_slots)
 
 
-def purge() -> dict:
-    """Remove Charcoal's materials, node groups and images that nothing uses any more;
-    returns how many of each went."""
+def purge(kinds=("materials", "node_groups", "images")) -> dict:
+    """Remove Charcoal's materials, node groups and images (of `kinds`) that nothing uses any
+    more; returns how many of each went."""
     gone = {"materials": 0, "node_groups": 0, "images": 0}
     removed = True
     while removed:  # a group inside a group, an image in a group: free them in turn
@@ -135,6 +161,8 @@ def purge() -> dict:
                 ("materials", bpy.data.materials, _is_charcoal),
                 ("node_groups", bpy.data.node_groups, lambda g: VERSION_KEY in g.keys()),
                 ("images", bpy.data.images, lambda i: any(k in i.keys() for k in IMAGE_KEYS))):
+            if kind not in kinds:
+                continue
             for block in [b for b in collection if b.library is None and made(b) and b.users == 0]:
                 collection.remove(block)
                 gone[kind] += 1
