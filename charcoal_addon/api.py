@@ -17,19 +17,27 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import camera, colour, compat, material as charcoal_material, paper as charcoal_paper, simplify
+from .engine import camera, colour, compat, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
 from .engine.messages import CharcoalError, info, warn
 
-__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "configure", "settings_of", "is_charcoal", "render", "CharcoalError", "PRESETS"]
+__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
 
 DEFAULT_NAME = "Charcoal"
+
+
+def _scene(scene):
+    if scene is None:
+        return bpy.context.scene
+    if not isinstance(scene, bpy.types.Scene):
+        raise CharcoalError(f"scene must be a Blender scene, got {scene!r}")
+    return scene
 
 
 def _settings(settings=None, preset=None, changes=None) -> CharcoalSettings:
     if settings is not None and preset is not None:
         raise CharcoalError("give settings or preset, not both")
     if preset is not None:
-        if preset not in PRESETS:
+        if not isinstance(preset, str) or preset not in PRESETS:
             raise CharcoalError(f"preset must be one of {', '.join(PRESETS)}; got {preset!r}")
         settings = PRESETS[preset]
     try:
@@ -90,6 +98,9 @@ def _assign(obj, mat) -> None:
 
 
 def _material_named(name: str):
+    # Blender names hold at most 63 bytes (longer ones are cut, and would not be found again).
+    if not isinstance(name, str) or not name.strip() or len(name.encode()) > 63:
+        raise CharcoalError(f"material name must be text of 1 to 63 bytes, got {name!r}")
     mat = bpy.data.materials.get(name)
     if mat is not None and mat.library is not None:
         raise CharcoalError(f"material {name!r} is linked from {mat.library.filepath}: left untouched")
@@ -103,13 +114,16 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     single settings (gamma=3.0, smudge=0.5, ...). Non-mesh objects are skipped with a message.
     Applying the same settings again changes nothing.
     """
-    scene = scene or bpy.context.scene
+    scene = _scene(scene)
     meshes = _meshes(objects)
+    _material_named(name)  # a bad name fails before the framing is computed
     chosen = _resolve_grain_space(_settings(settings, preset, changes), meshes, changes, scene)
     charcoal_material.check(chosen)  # fail before creating anything
     mat = _material_named(name) or bpy.data.materials.new(name)
     charcoal_material.set_settings(mat, chosen, scene)
+    originals.record_view(scene)  # the first apply's settings: remove() puts them back
     for obj in meshes:
+        originals.record(obj)  # before the slots change; kept from the first apply on
         _assign(obj, mat)
         simplify.update(obj, chosen.simplify, chosen.simplify_iterations)
     message = colour.use_display_values(scene)
@@ -122,6 +136,67 @@ def apply_each(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, s
     """Like apply(), but one material per object ("<name>.<object>"), for per-object styles."""
     meshes = _meshes(objects)
     return [apply([o], settings, preset=preset, name=f"{name}.{o.name}", scene=scene, **changes) for o in meshes]
+
+
+def _objects(objects) -> list:
+    if objects is None:
+        objects = bpy.context.selected_objects
+    if isinstance(objects, bpy.types.Object):
+        objects = [objects]
+    objects = list(objects)
+    for obj in objects:
+        if not isinstance(obj, bpy.types.Object):
+            raise CharcoalError(f"objects must be Blender objects, got {obj!r}")
+    return objects
+
+
+def _take_off(obj) -> bool:
+    if obj.type != "MESH" or obj.library is not None or obj.data.library is not None:
+        return False
+    if not originals.restore(obj) and originals.uses_charcoal(obj):
+        # Applied before originals were recorded (v0.1): nothing to go back to, so empty the slots.
+        for slot in obj.material_slots:
+            if charcoal_material.is_charcoal(slot.material):
+                slot.material = None
+        info(f"{obj.name!r}: no record of its materials from before Charcoal; its slots are left empty")
+    simplify.update(obj, "off", 0)
+    return True
+
+
+def _finish_scene(scene) -> None:
+    """The last charcoal object of `scene` gone: its view settings back, the paper off."""
+    if not any(originals.uses_charcoal(o) for o in scene.objects):
+        originals.restore_view(scene)
+        remove_paper(scene)
+
+
+def remove(objects=None, *, scene=None) -> int:
+    """Take Charcoal off the objects: each slot gets back the material it had before the first
+    apply. When the scene has no charcoal object left its view transform, look, exposure and
+    gamma come back and the paper comes off; Charcoal's materials, node groups and images that
+    nothing uses are removed. Returns how many objects were restored."""
+    scene = scene or bpy.context.scene
+    objects = _objects(objects)
+    count = sum(_take_off(obj) for obj in objects)
+    _finish_scene(scene)
+    originals.purge()
+    return count
+
+
+def has_charcoal(obj) -> bool:
+    """True for an object that shows a Charcoal material or keeps a record of its originals."""
+    return isinstance(obj, bpy.types.Object) and obj.type == "MESH" and (
+        originals.uses_charcoal(obj) or originals.has_record(obj))
+
+
+def remove_all() -> int:
+    """remove() for every object and scene of the file: the file as it was before Charcoal."""
+    objects = [o for o in bpy.data.objects if o.type == "MESH" and (originals.has_record(o) or originals.uses_charcoal(o))]
+    count = sum(_take_off(obj) for obj in objects)
+    for scene in bpy.data.scenes:
+        _finish_scene(scene)
+    originals.purge()
+    return count
 
 
 def configure(material, scene=None, **changes) -> CharcoalSettings:
@@ -140,6 +215,7 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
     if {"simplify", "simplify_iterations"} & set(changes):
         for obj in users:
             simplify.update(obj, settings.simplify, settings.simplify_iterations)
+    originals.purge(kinds=("images",))  # a texture swapped out is dropped, not left to pile up
     return settings
 
 
@@ -148,20 +224,29 @@ def add_paper(scene=None, **changes):
 
     changes: strength (0..1), coarseness (pixels), light_angle (degrees), depth (0..1), tile.
     """
-    scene = scene or bpy.context.scene
+    scene = _scene(scene)
     current = charcoal_paper.read_settings(scene) or PaperSettings()
+    unknown = sorted(repr(k) for k in set(changes) - set(current.to_dict()))
+    if unknown:  # named here, quoted: a name may hold anything
+        raise CharcoalError(f"unknown paper setting(s) {', '.join(unknown)}; known: {', '.join(current.to_dict())}")
     try:
         settings = current.updated(**changes)
     except ValueError as error:
         raise CharcoalError(str(error)) from None
+    originals.record_compositor(scene)  # remove_paper() takes away a compositor the paper brought
     charcoal_paper.add(scene, settings)
     return settings
 
 
 def remove_paper(scene=None) -> bool:
     """Take the paper off; the compositor links are restored. False if there was none."""
-    scene = scene or bpy.context.scene
-    return charcoal_paper.remove(scene)
+    scene = _scene(scene)
+    removed = charcoal_paper.remove(scene)
+    if removed:
+        originals.restore_compositor(scene)
+        if not any(charcoal_paper.read_settings(s) for s in bpy.data.scenes):
+            charcoal_paper.remove_handler()  # 4.2's render_pre refresh: no paper left to refresh
+    return removed
 
 
 def paper_settings(scene=None):
@@ -205,12 +290,12 @@ def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE
     path = Path(filepath).expanduser().resolve()
     if path.suffix.lower() != ".png" or "#" in path.name:
         raise CharcoalError(f"render writes a .png without '#' in its name, got {path.name}")
-    if not path.parent.is_dir():
-        raise CharcoalError(f"output folder {path.parent} does not exist")
+    output.check_writable(path.parent, create=False)
     if resolution is not None:
         width, height = check_resolution(resolution)
     if samples is not None and (isinstance(samples, bool) or not isinstance(samples, int) or not 1 <= samples <= 4096):
         raise CharcoalError(f"samples must be a whole number in [1, 4096], got {samples!r}")
+    check_geometry(scene)
     render_settings = scene.render
     render_settings.engine = compat.eevee_engine() if engine == "EEVEE" else "CYCLES"
     if resolution is not None:
@@ -222,6 +307,39 @@ def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE
         else:
             scene.cycles.samples = int(samples)
     render_settings.image_settings.file_format = "PNG"
-    render_settings.filepath = str(path)
-    bpy.ops.render.render(write_still=True, scene=scene.name)
+    # Written under a temporary name and renamed when whole: a failed render leaves no file.
+    partial = output.partial_path(path)
+    try:
+        _render_still(scene, partial)
+        if not partial.is_file():
+            raise CharcoalError(f"the render wrote no file {path.name}")
+        output.finish(partial, path)
+    finally:
+        output.discard(partial)
     return path
+
+
+def _render_still(scene, path: Path) -> None:
+    scene.render.filepath = str(path)
+    scene.render.use_file_extension = True  # the name already ends in .png: nothing is added
+    bpy.ops.render.render(write_still=True, scene=scene.name)
+
+
+def check_output(filepath, *, create=True) -> Path:
+    """The resolved PNG path if a render can be written there (its folder made if `create`);
+    CharcoalError else. For batch runs, before the first frame."""
+    path = Path(filepath).expanduser().resolve()
+    if path.suffix.lower() != ".png":
+        raise CharcoalError(f"output must be a .png file, got {path.name}")
+    output.check_writable(path.parent, create=create)
+    return path
+
+
+def check_geometry(scene=None) -> None:
+    """CharcoalError naming the first mesh to render with non-finite vertex coordinates."""
+    scene = scene or bpy.context.scene
+    shown = [o for o in scene.objects if o.type == "MESH" and not o.hide_render]
+    if scene == bpy.context.scene:  # the evaluated meshes: shape keys and modifiers applied
+        depsgraph = bpy.context.evaluated_depsgraph_get()
+        shown = [o.evaluated_get(depsgraph) for o in shown]
+    output.check_finite(shown)
