@@ -107,9 +107,6 @@ def test_four_workers_render_one_blend_at_once(bpy_module, tmp_path):
     assert {e["name"] for e in after["entries"]} <= {e["name"] for e in manifest["entries"]}
 
 
-@pytest.mark.xfail(strict=True, reason="textures/bank.py build_bank() rewrites the manifest to list exactly the "
-                   "default specs: a worker enabling the add-on drops entries ensure_texture() added (the strokes "
-                   "texture); the files stay, so renders are unaffected")
 def test_enabling_the_add_on_keeps_the_bank_manifest(bpy_module, tmp_path):
     api.apply([bpy_module.data.objects["Cube"]])  # adds the strokes texture to the manifest
     manifest = (Path(texture_cache.ensure_bank().folder) / "bank.json").read_text()

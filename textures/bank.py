@@ -258,6 +258,11 @@ def _ensure_entry(folder: Path, old: dict | None, spec) -> tuple:
 def _write_manifest(folder: Path, entries: dict) -> None:
     manifest = {"format": FORMAT_VERSION, "entries": [e.__dict__ for e in entries.values()]}
     text = json.dumps(manifest, indent=2, sort_keys=True)
+    try:
+        if (folder / MANIFEST).read_text() == text:
+            return  # unchanged: leave the file alone (farm workers share the folder)
+    except OSError:
+        pass
     _atomic_write_bytes(folder / MANIFEST, lambda tmp: Path(tmp).write_text(text))
 
 
@@ -266,7 +271,7 @@ def build_bank(folder, specs=None) -> Bank:
 
     Files whose parameters and content hash match the manifest are kept as they are; missing,
     corrupt or outdated ones are regenerated. The manifest is rewritten atomically at the end
-    and lists exactly `specs`.
+    (when it changed) and lists `specs` and every other intact texture it listed before.
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
@@ -280,6 +285,11 @@ def build_bank(folder, specs=None) -> Bank:
         entry, made = _ensure_entry(folder, old.get(spec.name), spec)
         (generated if made else reused).append(spec.name)
         entries[spec.name] = BankEntry(spec.name, entry["params"], entry["file"], entry["sha256"])
+    # Textures added beside the bank (ensure_texture: a material's own density, the strokes) stay
+    # listed while their files are intact: a worker that builds the bank must not forget them.
+    for name, entry in old.items():
+        if name not in entries and _still_valid(folder, entry, entry.get("params")):
+            entries[name] = BankEntry(name, entry["params"], entry["file"], entry["sha256"])
     _write_manifest(folder, entries)
     return Bank(folder, entries, generated, reused)
 
