@@ -21,7 +21,8 @@ def test_register_builds_the_bank_in_a_user_folder(bpy_module, tmp_path):
     addon.register()
     try:
         bank = texture_cache.ensure_bank()
-        assert len(bank.entries) == 15
+        wanted = {spec.name for spec in texture_cache.installed_specs()}
+        assert len(wanted) == 15 + 4 and wanted <= set(bank.entries)  # the paper's bank, strokes, sheet
         assert all(bank.path(name).is_file() for name in bank.entries)
         # Not inside the add-on's own folder: that is wiped on upgrade and may be read-only.
         assert ROOT not in bank.folder.parents

@@ -13,7 +13,9 @@ from pathlib import Path
 
 import bpy
 
-from ...textures import Bank, build_bank
+from ...node_groups import CharcoalSettings
+from ...node_groups.paper_compositor import PaperSettings
+from ...textures import Bank, build_bank, default_specs
 
 # The root package: "bl_ext.<repo>.charcoal" as an extension, "charcoal" as a plain module.
 ROOT_PACKAGE = __package__.rsplit(".", 2)[0]  # charcoal_addon.engine lies two levels below it
@@ -55,11 +57,19 @@ def texture_folder() -> Path:
                   + ", ".join(str(f) for f in candidate_folders()) + ")")
 
 
+def installed_specs() -> list:
+    """What registering generates: the paper's bank (CETs, papers), and the textures the default
+    material and sheet use (the strokes, the relief and tooth tiles), so the first Apply waits for
+    nothing."""
+    extra = [CharcoalSettings().texture_spec(), *PaperSettings(edges=True).image_specs().values()]
+    return default_specs() + [s for s in extra if s.name not in {d.name for d in default_specs()}]
+
+
 def ensure_bank() -> Bank:
     """Build the bank (or reuse a valid one) once per session, and return it."""
     global _bank
     if _bank is None or not all(_bank.path(n).is_file() for n in _bank.entries):
-        _bank = build_bank(texture_folder())
+        _bank = build_bank(texture_folder(), installed_specs())
     return _bank
 
 
