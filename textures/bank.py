@@ -80,8 +80,8 @@ class StrokeSpec:
     density: float = 2.5
     width: int = 512
     height: int = 512
-    length: float = 16.0
-    thickness: float = 2.0
+    length: float = 18.0
+    thickness: float = 2.6
     angle_spread: float = 7.0
     cross_angle: float = 62.0
     seed: int = 0
