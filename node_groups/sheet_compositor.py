@@ -68,7 +68,7 @@ def sobel(g: Graph, image, name: str):
                   name=f"{name} Sum")
 
 
-def build_edges(g: Graph, darkness, tooth_height, tooth):
+def build_edges(g: Graph, darkness, tooth_height, tooth, on_frame):
     """Lost-and-found contour darkness from the Normal and Depth passes (0 where `Edges` is 0).
 
     Found where the depth or the normal breaks (silhouettes, creases); its weight follows the
@@ -102,7 +102,7 @@ def build_edges(g: Graph, darkness, tooth_height, tooth):
                                    "Tone Clamp"), 2.0, name="Tone")
     found = g.math("MULTIPLY", weight, g.math("MULTIPLY_ADD", tone, 1.0 - LOST, LOST, name="Lost Or Found"),
                    name="Edge Weight")
-    wobble = tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)")
+    wobble = g.math("ADD", on_frame, tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)"), name="Wobble On Frame")
     fades = {"whole": None, "up": wobble,
              "down": g.math("SUBTRACT", 1.0, wobble, name="Fade Down")}
     lightness = None
@@ -132,12 +132,16 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     chalk = g.input("Chalk", default=0.0, min=0.0, max=1.0, description="White chalk (the charcoal_chalk AOV)")
     chalk_amount = g.input("Chalk Amount", default=0.0, min=0.0, max=1.0,
                            description="How strongly the lights become chalk (toned paper; 0 on white paper)")
+    luminance = g.add("CompositorNodeRGBToBW", "Luminance", Image=image)["Val"]
+    # A node computes over its first input's domain (5.x): a tile first would crop the frame to
+    # the tile's size (and repeat it beyond) once the frame is larger than the tile. So each tile
+    # is first added to a zero on the frame's domain, where it is sampled (wrapping) per pixel.
+    on_frame = g.math("MULTIPLY", luminance, 0.0, name="Frame Domain")
     # Into [0.002, 0.998]: a texel at exactly 1 (8-bit frame images on 4.2) would catch
     # charcoal and chalk even where there is none.
-    height = g.math("MULTIPLY_ADD", tiled(g, TOOTH_IMAGE_NODE, "Paper tooth (height tile)"), 0.996, 0.002,
-                    name="Tooth Inside")
-
-    luminance = g.add("CompositorNodeRGBToBW", "Luminance", Image=image)["Val"]
+    height = g.math("MULTIPLY_ADD", g.math("ADD", on_frame, tiled(g, TOOTH_IMAGE_NODE, "Paper tooth (height tile)"),
+                                           name="Tooth On Frame"), 0.996, 0.002, name="Tooth Inside")
+    relief_grey = g.math("ADD", on_frame, relief_grey, name="Relief On Frame")
     display = linear_to_srgb(g, clamp01(g, luminance, "Clamp Luminance"), "Frame")
     darkness = g.math("SUBTRACT", 1.0, display, name="Darkness")
     charcoal = caught(g, darkness, height, tooth, "Charcoal")
@@ -148,7 +152,7 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")
     lightness = g.math("SUBTRACT", 1.0, charcoal, name="Lightness")
     if edges:
-        line = build_edges(g, darkness, height, tooth)
+        line = build_edges(g, darkness, height, tooth, on_frame)
         lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
                            name="Drawn Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")

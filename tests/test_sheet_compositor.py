@@ -169,3 +169,23 @@ def test_edges_on_and_off_keep_the_users_graph(bpy_module):
         assert paper.inputs["Image"].links[0].from_node.bl_idname == "CompositorNodeRLayers"
         assert paper.inputs["Chalk"].is_linked
         assert ("Normal" in paper.inputs and paper.inputs["Normal"].is_linked) == edges
+
+
+def test_a_frame_larger_than_the_tile_is_not_cropped_or_repeated(bpy_module, tmp_path):
+    """The tiles repeat over the frame; the frame itself must not be cut to a tile's size
+    (5.x computes a node over its first input's domain)."""
+    from charcoal.charcoal_addon import api
+
+    scene, sphere = sphere_scene(64, ORTHO, segments=32, rings=16)
+    scene.render.resolution_x = 192  # three tiles of 64 wide
+    scene.camera.data.ortho_scale = ORTHO * 3
+    sphere.location.x = 2.7  # in the right third of the frame (columns 134-176)
+    bpy_module.context.view_layer.update()
+    api.apply([sphere], preset="smudged", light="headlight")
+    plain = render(tmp_path, "plain", scene)
+    api.add_paper(scene, tile=64, coarseness=1.0)
+    papered = render(tmp_path, "papered", scene)
+    dark_plain, dark_papered = plain < 0.5, papered < 0.5
+    assert dark_plain[:, 128:].sum() > 100 and dark_plain[:, :128].sum() == 0  # (headlight: a dark rim)
+    assert dark_papered[:, 128:].sum() > 0.5 * dark_plain[:, 128:].sum()  # the figure is still there
+    assert dark_papered[:, :120].sum() < 5  # and nowhere else: no repeated copy
