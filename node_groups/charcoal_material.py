@@ -33,7 +33,7 @@ NOISE_NODE = "Stroke Regions"
 OUTPUT_NODE = "Material Output"
 # The smoothed shading normal a Geometry Nodes modifier writes (object space), if any.
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
-# Float AOVs (view-layer passes) the material writes, for compositing.
+# Float AOVs (view-layer passes) the material writes, for compositing (the paper registers them).
 AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone", "charcoal_chalk")
 
 

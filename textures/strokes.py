@@ -37,9 +37,8 @@ import numpy as np
 from . import validate
 from .operators import Operator
 
-__all__ = ["strokes", "stroke_field", "check_stroke_params", "CHANNELS"]
+__all__ = ["strokes", "stroke_field", "check_stroke_params"]
 
-CHANNELS = ("fine", "cross", "broad", "rubbed")
 
 
 def check_stroke_params(density, width, height, length, thickness, angle_spread, cross_angle, seed) -> tuple:

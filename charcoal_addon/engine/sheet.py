@@ -9,7 +9,9 @@ into the group's Chalk input. The Render Layers node must be in the same tree as
 
 from __future__ import annotations
 
-AOV_NAMES = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone", "charcoal_chalk")
+from ...node_groups.charcoal_material import AOVS
+
+AOV_NAMES = AOVS  # the material writes them (node_groups/charcoal_material.py)
 CHALK_AOV = "charcoal_chalk"
 
 
