@@ -17,10 +17,10 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import camera, colour, compat, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
+from .engine import camera, colour, compat, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
 from .engine.messages import CharcoalError, info, warn
 
-__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
+__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "add_ground", "remove_ground", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
 
 DEFAULT_NAME = "Charcoal"
 
@@ -163,11 +163,17 @@ def _take_off(obj) -> bool:
     return True
 
 
+def _figures(scene) -> list:
+    """The scene's objects drawn in charcoal (the ground is not a figure)."""
+    return [o for o in scene.objects if originals.uses_charcoal(o) and not charcoal_ground.is_ground(o)]
+
+
 def _finish_scene(scene) -> None:
-    """The last charcoal object of `scene` gone: its view settings back, the paper off."""
-    if not any(originals.uses_charcoal(o) for o in scene.objects):
+    """The last charcoal object of `scene` gone: its view settings back, the paper and ground off."""
+    if not _figures(scene):
         originals.restore_view(scene)
         remove_paper(scene)
+        charcoal_ground.remove(scene)
 
 
 def remove(objects=None, *, scene=None) -> int:
@@ -191,6 +197,7 @@ def has_charcoal(obj) -> bool:
 
 def remove_all() -> int:
     """remove() for every object and scene of the file: the file as it was before Charcoal."""
+    charcoal_ground.remove()
     objects = [o for o in bpy.data.objects if o.type == "MESH" and (originals.has_record(o) or originals.uses_charcoal(o))]
     count = sum(_take_off(obj) for obj in objects)
     for scene in bpy.data.scenes:
@@ -246,6 +253,47 @@ def remove_paper(scene=None) -> bool:
         originals.restore_compositor(scene)
         if not any(charcoal_paper.read_settings(s) for s in bpy.data.scenes):
             charcoal_paper.remove_handler()  # 4.2's render_pre refresh: no paper left to refresh
+    return removed
+
+
+def add_ground(objects=None, *, scene=None, material=None, contact=0.5, **changes):
+    """A ground under the figures that shows only their cast and contact shadows, drawn with
+    their material's strokes (nothing else of it is drawn); returns its material.
+
+    objects: the figures (default: the scene's charcoal objects); material: whose style the
+    shadows are drawn in (default: the first figure's charcoal material); contact: darkness of
+    the contact shadow, 0 (none) to 1 (0.5: a third of the light stays in the cast shadow);
+    changes: material settings for the ground (any style setting). Adding again moves it under
+    the figures as they stand now."""
+    scene = _scene(scene)
+    figures = [o for o in (_figures(scene) if objects is None else _meshes(objects)) if not charcoal_ground.is_ground(o)]
+    if not figures:
+        raise CharcoalError("add_ground needs figures: apply Charcoal to some mesh objects first")
+    if material is None:
+        material = next((s.material for o in figures for s in o.material_slots
+                         if charcoal_material.is_charcoal(s.material)), None)
+    base = charcoal_material.read_settings(material) if material is not None else CharcoalSettings()
+    try:
+        base = base.updated(**changes)
+    except (TypeError, ValueError) as error:
+        raise CharcoalError(str(error).splitlines()[0]) from None
+    if isinstance(contact, bool) or not isinstance(contact, (int, float)) or not 0.0 <= contact <= 1.0:
+        raise CharcoalError(f"contact must be a number in [0, 1], got {contact!r}")
+    if base.light == "shadow":
+        raise CharcoalError("add_ground draws the shadows of figures lit by key, headlight, sun or scene")
+    charcoal_material.check(base)
+    ground, settings = charcoal_ground.add(scene, figures, base, float(contact))
+    mat = _material_named(charcoal_ground.GROUND_NAME) or bpy.data.materials.new(charcoal_ground.GROUND_NAME)
+    charcoal_material.set_settings(mat, settings, scene)
+    ground.data.materials.clear()
+    ground.data.materials.append(mat)
+    return mat
+
+
+def remove_ground(scene=None) -> bool:
+    """Take the ground (and the lamp made for its shadow) away. False if there was none."""
+    removed = charcoal_ground.remove(_scene(scene))
+    originals.purge()
     return removed
 
 

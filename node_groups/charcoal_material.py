@@ -10,6 +10,9 @@ the interpolated normal (the paper's Phong-shaded model without Gouraud banding)
 - headlight: L is the direction towards the viewer (Geometry > Incoming);
 - sun: L is a Sun object's +Z axis, driven from its matrix, so it follows an animated sun;
 - scene: a white Diffuse BSDF through Shader to RGB (EEVEE only): every light, with shadows.
+- shadow (a ground under the figures): how much of a Sun's light reaches the surface (its light
+  with shadows over its N.L, by Shader to RGB), and of an overhead soft Sun's (the contact
+  shadow): 1 where the ground is open, so it stays bare paper and only the shadows are drawn.
 """
 
 from __future__ import annotations
@@ -18,7 +21,7 @@ from .charcoal_shader import ENHANCE, SMUDGE
 from .charcoal_strokes import STROKES
 from .graph import Graph
 from .settings import CharcoalSettings
-from .settings_table import ENHANCE_NODE, MAPPING_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
+from .settings_table import ENHANCE_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -26,6 +29,11 @@ CURVE_NODE = "Operator Curve"
 IMAGE_NODE = "Grain Texture"
 STROKE_IMAGE_NODES = ("Strokes Near", "Strokes Far")
 SUN_NODE = "Sun Direction"
+SUN_ENERGY_NODE = "Light Energies"
+# The overhead soft Sun of a ground's contact shadow, if the file has one (light shadow).
+CONTACT_LIGHT = "Charcoal Contact Light"
+# The key light's direction (towards the light) in the shader's camera space: left, up, in front.
+KEY_LIGHT_VIEW = (-0.45, 0.5, -0.74)
 KEY_NODE = "Key Direction"
 CAMERA_FOCAL_NODE = "Camera Focal"
 CAMERA_TYPE_NODE = "Camera Type"
@@ -35,6 +43,10 @@ OUTPUT_NODE = "Material Output"
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
 # Float AOVs (view-layer passes) the material writes, for compositing (the paper registers them).
 AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone", "charcoal_chalk")
+# A colour AOV for the sheet's contour: the view-space shading normal's x and y, and 1 / depth
+# (0 on the background and on a ground, which has no contour). One pass instead of Blender's
+# Normal and Z passes, which cost more render time.
+CONTOUR_AOV = "charcoal_contour"
 
 
 def _shading_normal(g: Graph, geometry):
@@ -63,13 +75,13 @@ def _light_stage(g: Graph, light: str, geometry, normal):
         # lit side's rim stays light and form shadows fall on the lower right.
         key = g.add("ShaderNodeVectorTransform", KEY_NODE, {"vector_type": "VECTOR", "convert_from": "CAMERA",
                                                             "convert_to": "WORLD"}, "Key Light (view space)",
-                    Vector=(-0.45, 0.5, -0.74))
+                    Vector=KEY_LIGHT_VIEW)
         return g.add("ShaderNodeVectorMath", "Key N.L", {"operation": "DOT_PRODUCT"},
                      Vector=normal, Vector_001=key["Vector"])["Value"]
     if light == "sun":
-        sun = g.add("ShaderNodeCombineXYZ", SUN_NODE, label="Sun Direction (driven)", X=0.0, Y=0.0, Z=1.0)
-        return g.add("ShaderNodeVectorMath", "Sun N.L", {"operation": "DOT_PRODUCT"},
-                     Vector=normal, Vector_001=sun["Vector"])["Value"]
+        return _sun_shade(g, normal)
+    if light == "shadow":
+        return _shadow_stage(g, geometry)
     diffuse = g.add("ShaderNodeBsdfDiffuse", "White Diffuse", Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0,
                     Normal=normal)
     # Shader to RGB gives radiance: a white Lambertian surface under irradiance E reflects
@@ -77,6 +89,35 @@ def _light_stage(g: Graph, light: str, geometry, normal):
     # float by luminance: white light on white.)
     light = g.add("ShaderNodeShaderToRGB", "Scene Light", Shader=diffuse["BSDF"])["Color"]
     return g.math("MULTIPLY", light, 3.14159265, name="Radiance To Shade", label="x pi")
+
+
+def _sun_shade(g: Graph, normal):
+    sun = g.add("ShaderNodeCombineXYZ", SUN_NODE, label="Sun Direction (driven)", X=0.0, Y=0.0, Z=1.0)
+    return g.add("ShaderNodeVectorMath", "Sun N.L", {"operation": "DOT_PRODUCT"},
+                 Vector=normal, Vector_001=sun["Vector"])["Value"]
+
+
+def _shadow_stage(g: Graph, geometry):
+    """The share of the light that reaches the surface: 1 in the open, 0 in full shadow.
+
+    Shader to RGB gives the light with shadows, E N.L / pi per lamp for a white Lambertian
+    surface; over the light without shadows (each lamp's E N.L, driven) that is the share.
+    Two lamps count: the Sun (its cast shadow) and, where the ground has one, an overhead
+    soft Sun (its shadow pools under each figure: the contact shadow). The raw surface normal:
+    a ground has no small bumps to simplify."""
+    diffuse = g.add("ShaderNodeBsdfDiffuse", "Ground Diffuse", Color=(1.0, 1.0, 1.0, 1.0), Roughness=0.0,
+                    Normal=geometry["Normal"])
+    light = g.add("ShaderNodeShaderToRGB", "Light With Shadows", Shader=diffuse["BSDF"])["Color"]
+    energies = g.add("ShaderNodeSeparateXYZ", "Light Energy Parts", Vector=g.add(
+        "ShaderNodeCombineXYZ", SUN_ENERGY_NODE, label="Sun, overhead energy (driven)", X=1.0, Y=0.0, Z=0.0)["Vector"])
+    facing = g.math("MAXIMUM", _sun_shade(g, geometry["Normal"]), 0.0, name="Sun Facing")
+    up = g.math("MAXIMUM", g.add("ShaderNodeSeparateXYZ", "Ground Normal", Vector=geometry["Normal"])["Z"], 0.0,
+                name="Overhead Facing")
+    unshadowed = g.math("MULTIPLY_ADD", facing, energies["X"], g.math("MULTIPLY", up, energies["Y"], name="Overhead Light"),
+                        name="Light Without Shadows")
+    radiance = g.math("MULTIPLY", g.math("MAXIMUM", unshadowed, 1e-4, name="Some Light"), 1.0 / 3.14159265,
+                      name="Radiance Without Shadows")
+    return g.math("MINIMUM", g.math("DIVIDE", light, radiance, name="Light Share"), 1.0, name="Ground Shade")
 
 
 def _reflected(g: Graph, shade):
@@ -93,6 +134,17 @@ def _grain_position(g: Graph, space: str):
     # Rotation and scale are socket values: the object plane, the UV scale, or the driven frame size.
     return g.add("ShaderNodeMapping", MAPPING_NODE, {"vector_type": "POINT"}, "Grain Mapping (pixels)",
                  Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
+
+
+def _turned_per_object(g: Graph, position):
+    """The grain position turned about its origin by an angle of each object's own (Object
+    Info's random, times the variety): an artist hatches each thing in its own direction, not
+    the whole sheet along one diagonal. Constant over an object, so the strokes stay straight."""
+    random = g.add("ShaderNodeObjectInfo", "Object Info")["Random"]
+    angle = g.math("MULTIPLY", g.math("SUBTRACT", random, 0.5, name="Centred Random"), 0.0, name=VARIETY_NODE,
+                   label="Direction variety (radians)")
+    return g.add("ShaderNodeVectorRotate", "Turn Per Object", {"rotation_type": "Z_AXIS", "invert": False},
+                 Vector=position, Angle=angle)["Vector"]
 
 
 def _zoom_octave(g: Graph):
@@ -145,17 +197,31 @@ def _aov(g: Graph, name: str, value) -> None:
     g.add("ShaderNodeOutputAOV", f"AOV {name}", {"aov_name": name}, Value=value)
 
 
+def _contour_aov(g: Graph, normal) -> None:
+    """(view normal x, view normal y, 1 / depth) into the colour AOV the sheet's contour reads."""
+    view_normal = g.add("ShaderNodeVectorTransform", "View Normal", {"vector_type": "NORMAL", "convert_from": "WORLD",
+                                                                      "convert_to": "CAMERA"}, Vector=normal)["Vector"]
+    view = g.add("ShaderNodeSeparateXYZ", "View Normal Parts", Vector=view_normal)
+    at = g.add("ShaderNodeSeparateXYZ", "Contour Position", Vector=g.add("ShaderNodeTexCoord", "Contour Coordinate")["Camera"])
+    nearness = g.math("DIVIDE", 1.0, g.math("MAXIMUM", g.math("ABSOLUTE", at["Z"], name="Contour Depth"), 1e-6,
+                                            name="Contour Safe Depth"), name="Nearness")
+    packed = g.add("ShaderNodeCombineXYZ", "Contour Geometry", X=view["X"], Y=view["Y"], Z=nearness)["Vector"]
+    g.add("ShaderNodeOutputAOV", f"AOV {CONTOUR_AOV}", {"aov_name": CONTOUR_AOV}, Color=packed)
+
+
 def material_spec(settings: CharcoalSettings) -> GraphSpec:
     """The material tree for these settings (its structure depends on light, grain space and
     grain mode)."""
     light, space, mode = settings.structure()
     g = Graph(f"Charcoal material ({light}, {space}, {mode})", tree_type="Material")
     geometry = g.add("ShaderNodeNewGeometry", "Geometry")
-    shade = _reflected(g, _light_stage(g, light, geometry, _shading_normal(g, geometry)))
+    normal = _shading_normal(g, geometry)
+    shade = _reflected(g, _light_stage(g, light, geometry, normal))
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     position = _grain_position(g, space)
     enhance = g.add("ShaderNodeGroup", ENHANCE_NODE, {"node_tree": Ref("node_group", ENHANCE)},
-                    Shade=shade, **{"Curve Shade": curve["Value"], "Grain Position": position})
+                    Shade=shade, **{"Curve Shade": curve["Value"],
+                                    "Grain Position": position if mode == "paper" else _turned_per_object(g, position)})
     if mode == "paper":
         # Closest: the CET is already blurred at texel scale and drawn at about a texel per pixel,
         # so bilinear adds little, while EEVEE's mipmapped Linear sampling measured 4-15x slower
@@ -166,7 +232,10 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     else:
         strokes = _strokes(g, space, enhance, position)
         grain, rubbed, smudge_shade = strokes["Strokes"], strokes["Rubbed"], strokes["Smudge Shade"]
-        _aov(g, "charcoal_chalk", strokes["Chalk"])
+        if light != "shadow":  # a ground's open paper is not a light to chalk in
+            _aov(g, "charcoal_chalk", strokes["Chalk"])
+    if light != "shadow":
+        _contour_aov(g, normal)
     smudge = g.add("ShaderNodeGroup", SMUDGE_NODE, {"node_tree": Ref("node_group", SMUDGE)},
                    Grain=grain, Shade=enhance["Shade"], **{
                        "Rubbed Grain": rubbed, "Enhanced Shade": enhance["Enhanced Shade"],

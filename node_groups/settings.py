@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import asdict, fields, replace
 
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
-from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, ZOOM_NODE, table_fields
+from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, ZOOM_NODE, table_fields
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
@@ -108,7 +108,8 @@ class CharcoalSettings:
         """{(node name, input socket): value} for every value the settings set in the graph
         (animatable ones included: the value their driver gives)."""
         values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
-                  for row in MATERIAL if row.socket and (row.node != STROKES_NODE or self.grain_mode == "strokes")}
+                  for row in MATERIAL if row.socket
+                  and (row.node not in (STROKES_NODE, VARIETY_NODE) or self.grain_mode == "strokes")}
         spec = self.texture_spec()
         values[(ENHANCE_NODE, "Texture Width")] = float(spec.width)
         values[(ENHANCE_NODE, "Texture Height")] = float(spec.height)

@@ -16,7 +16,7 @@ from ..textures import PiecewiseLinear, Step, operator_from_dict
 from ..textures.sheet import PAPER_COLOURS, PAPER_TYPES
 
 OPERATORS = ("gamma", "curve", "step")
-LIGHTS = ("key", "headlight", "sun", "scene")
+LIGHTS = ("key", "headlight", "sun", "scene", "shadow")
 GRAIN_MODES = ("strokes", "paper")
 SIMPLIFY = ("auto", "on", "off")
 GRAIN_SPACES = ("object", "uv", "screen")
@@ -30,6 +30,7 @@ MAPPING_NODE = "Grain Mapping"
 STROKES_NODE = "Charcoal Strokes"
 REFLECTED_NODE = "Reflected Light"
 ZOOM_NODE = "Zoom Octave"
+VARIETY_NODE = "Direction Variety"
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
@@ -170,6 +171,10 @@ MATERIAL = (
     Setting("darkest", "float", 0.13, hard=(0.0, 0.9), animates=True, node=STROKES_NODE, socket="Darkest",
             flag="--darkest", help="strokes: tone of the heaviest charcoal (matte, never black)",
             section="Strokes", label="Darkest"),
+    Setting("direction_variety", "float", 40.0, hard=(0.0, 180.0), unit="degrees", animates=True, node=VARIETY_NODE,
+            socket="Value_001", expression=DEGREES, flag="--direction-variety",
+            help="strokes: how far the hatching direction turns from one object to the next", section="Strokes",
+            label="Direction Variety"),
     Setting("hatching", "float", 0.5, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Hatching",
             flag="--hatching", help="strokes: cross-hatching in the darks", section="Strokes", label="Hatching"),
     Setting("softness", "float", 0.06, hard=(0.005, 0.5), animates=True, node=STROKES_NODE, socket="Softness",
@@ -220,9 +225,10 @@ MATERIAL = (
             label="Reflected Light"),
     Setting("light", "choice", "key", choices=LIGHTS, flag="--light",
             help="light at infinity of N.L: key (a drawing's light, upper left, fixed to the view), headlight "
-            "(from the viewer), sun (a Sun object), scene (every light)",
+            "(from the viewer), sun (a Sun object), scene (every light), shadow (a ground: only a Sun's cast "
+            "shadow and the contact shadow are drawn, the rest is bare paper)",
             section="Smudge and Light", label="Light"),
-    Setting("sun", "name", "", help="the Sun object of light sun", section="Smudge and Light", label="Sun"),
+    Setting("sun", "name", "", help="the Sun object of light sun or shadow", section="Smudge and Light", label="Sun"),
     Setting("stage", "choice", "final", choices=STAGES, node=SMUDGE_NODE, socket="Stage", flag="--stage",
             help="what the material shows (the paper's Figure 2): final, shade N.L, enhanced C(N.L), grain",
             section="Smudge and Light", label="Stage"),
@@ -250,10 +256,13 @@ PAPER = (
     Setting("chalk", "float", None, hard=(0.0, 1.0), flag="--chalk",
             help="how strongly the lightest tones become white chalk (none: 1 on grey and blue-grey paper, 0 on "
             "white and cream)", section="Paper", label="Chalk"),
-    Setting("edges", "bool", True, flag="--edges", help="lost-and-found contour from the Normal and Depth passes",
+    Setting("edges", "bool", True, flag="--edges", help="lost-and-found contour from the material's charcoal_contour pass",
             section="Paper", label="Edges"),
     Setting("edge_weight", "float", 0.9, hard=(0.0, 1.0), flag="--edge-weight",
             help="the contour's darkness on the shadow side", section="Paper", label="Edge Weight"),
+    Setting("passes", "bool", False, flag="--passes",
+            help="register every stage pass (charcoal_shade, _enhanced, _grain, _tone) for compositing; off: only the "
+            "passes the sheet reads (each pass costs render time)", section="Paper", label="Stage Passes"),
     Setting("tile", "size", 512, hard=(2, validate.MAX_SIZE), unit="pixels", help="side of the repeating tile"),
     Setting("seed", "int", 0, hard=(0, 2**31 - 1), help="random seed of the relief"),
 )

@@ -24,6 +24,7 @@ from .graph import Graph
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
 LOST = 0.12  # the weight of a contour on the lightest side: faint, not gone
+FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -60,63 +61,56 @@ def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
                   name=f"{prefix} Caught")
 
 
-def sobel(g: Graph, image, name: str):
-    """Sum over channels of the Sobel gradient magnitude (one Filter node)."""
-    edge = g.add("CompositorNodeFilter", name, {"charcoal_sobel": True}, "Sobel", Image=image, Fac=1.0)
-    parts = g.add("CompositorNodeSeparateColor", f"{name} Channels", Image=edge["Image"])
-    return g.math("ADD", g.math("ADD", parts["Red"], parts["Green"], name=f"{name} RG"), parts["Blue"],
-                  name=f"{name} Sum")
+def build_edges(g: Graph, tooth_height, tooth, on_frame):
+    """Lost-and-found contour darkness from the material's contour AOV (0 where `Edges` is 0).
 
-
-def build_edges(g: Graph, darkness, tooth_height, tooth, on_frame):
-    """Lost-and-found contour darkness from the Normal and Depth passes (0 where `Edges` is 0).
-
-    Found where the depth or the normal breaks (silhouettes, creases); its weight follows the
-    drawing's tone nearby (heavy on the shadow side, LOST on the lit side), drawn as three light
-    passes offset by a pixel or two and faded in and out by a slow noise, then caught by the
-    tooth, so a faint line breaks into the peaks."""
+    Found where the depth or the normal breaks (silhouettes, creases) on a figure; its weight
+    follows the figure's tone there (heavy on the shadow side, LOST on the lit side), drawn as
+    three light passes offset by a pixel or two and faded in and out by a slow noise, then
+    caught by the tooth, so a faint line breaks into the peaks. One Sobel filter and no blur:
+    on a software compositor each filter or blur costs more than all the Math nodes together."""
     weight = g.input("Edges", default=0.0, min=0.0, max=1.0, description="Contour weight (0: no contour)")
-    normal = g.input("Normal", "COLOR", default=(0.0, 0.0, 0.0, 1.0), description="The Normal pass")
-    depth = g.input("Depth Pass", default=1.0, description="The Depth (Z) pass")
-    # Relative depth breaks of 10% or more: Sobel(1 / z) x z. 1 / z is 0 on the background as
-    # outside the frame (so the frame's border draws no line); z is capped for the background.
-    near_z = g.math("MAXIMUM", depth, 1e-3, name="Depth Near")
-    inverse = g.math("DIVIDE", 1.0, near_z, name="Inverse Depth")
-    relative = g.math("MULTIPLY", sobel(g, inverse, "Depth Edges"), g.math("MINIMUM", near_z, 1e4, name="Depth Far"),
+    geometry = g.input("Contour Geometry", "COLOR", default=(0.0, 0.0, 0.0, 1.0),
+                       description="The charcoal_contour AOV: view normal x, y and 1 / depth")
+    shade = g.input("Shade", default=1.0, min=0.0, max=1.0, description="The charcoal_shade AOV: N.L")
+    nearness = g.add("CompositorNodeSeparateColor", "Contour Parts", Image=geometry)["Blue"]
+    breaks = g.add("CompositorNodeSeparateColor", "Contour Breaks", Image=g.add(
+        "CompositorNodeFilter", "Contour Edges", {"charcoal_sobel": True}, "Sobel", Image=geometry, Fac=1.0)["Image"])
+    # Relative depth breaks of 10% or more: Sobel(1 / z) x z. Only on a figure (1 / z > 0): not on
+    # the background's side of a silhouette, nor on a ground (its border and horizon are no line).
+    on_figure = g.math("GREATER_THAN", nearness, 0.0, name="On A Figure")
+    relative = g.math("DIVIDE", breaks["Blue"], g.math("MAXIMUM", nearness, 1e-6, name="Safe Nearness"),
                       name="Relative Depth Break")
     from_depth = clamp01(g, g.math("SUBTRACT", relative, 0.4, name="Depth Threshold"), "Depth Break")
-    from_normal = clamp01(g, g.math("MULTIPLY", g.math("SUBTRACT", sobel(g, normal, "Normal Edges"), 1.0,
-                                                       name="Normal Threshold"), 0.5, name="Normal Gain"),
-                          "Normal Break")
-    sharp = g.math("MAXIMUM", from_depth, from_normal, name="Edge")
-    # The filters mark the object's side of a silhouette: a small blur spreads the line over
-    # the boundary, a charcoal line's width (2-3 px) rather than a one-pixel rim.
-    spread = g.add("CompositorNodeBlur", "Edge Spread", {"charcoal_blur": True}, "Line width", Image=sharp)
-    edge = clamp01(g, g.math("MULTIPLY", g.add("CompositorNodeRGBToBW", "Edge Spread Grey",
-                                               Image=spread["Image"])["Val"], 2.0, name="Edge Gain"), "Line Width")
-    # The tone beside the edge (the background side of a silhouette is white): one small blur.
-    near = g.add("CompositorNodeBlur", "Tone Nearby", {"charcoal_blur_wide": True}, "Tone nearby", Image=darkness)
-    # Squared: only a passage darker than about half finds its line; lighter ones lose it.
-    tone = g.math("POWER", clamp01(g, g.math("MULTIPLY", g.add("CompositorNodeRGBToBW", "Tone Grey",
-                                                                Image=near["Image"])["Val"], 2.0, name="Tone Gain"),
-                                   "Tone Clamp"), 2.0, name="Tone")
+    turn = g.math("ADD", breaks["Red"], breaks["Green"], name="Normal Turn")
+    from_normal = clamp01(g, g.math("MULTIPLY", g.math("SUBTRACT", turn, 0.8, name="Normal Threshold"), 0.6,
+                                    name="Normal Gain"), "Normal Break")
+    sharp = g.math("MULTIPLY", g.math("MAXIMUM", from_depth, from_normal, name="Break"), on_figure, name="Edge")
+    # From N.L, not the drawn tone: smooth (no flicker with the strokes under it), and a rim is
+    # where the form turns away from the view, so even its lit side has a dark enhanced tone
+    # under a light from the front. Lit rims (N.L above FOUND_BELOW + 0.35) lose their line.
+    tone = clamp01(g, g.math("MULTIPLY", g.math("SUBTRACT", FOUND_BELOW + 0.35, shade, name="Shade Darkness"),
+                             1.0 / 0.35, name="Tone Gain"), "Tone")
     found = g.math("MULTIPLY", weight, g.math("MULTIPLY_ADD", tone, 1.0 - LOST, LOST, name="Lost Or Found"),
                    name="Edge Weight")
+    # Weighted where the figure is, before the copies move it off the figure by a pixel or two.
+    edge = g.math("MULTIPLY", sharp, found, name="Weighted Edge")
     wobble = g.math("ADD", on_frame, tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)"), name="Wobble On Frame")
     fades = {"whole": None, "up": wobble,
              "down": g.math("SUBTRACT", 1.0, wobble, name="Fade Down")}
     lightness = None
     # (dx, dy, share, how the slow noise fades it): the hand's two or three tries at the line.
-    for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.9, "whole"), (2, -1, 0.6, "up"), (-1, 2, 0.6, "down"))):
+    for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.9, "whole"), (1, -1, 0.7, "whole"), (2, -1, 0.6, "up"),
+                                               (-1, 2, 0.6, "down"))):
         # The fade comes first: a node takes its first input's domain, and a shifted copy's
         # domain would leave a black band along the frame's border.
         copy = edge if i == 0 else g.add("CompositorNodeTranslate", f"Edge Copy {i}", {}, "Offset copy", Image=edge,
                                          X=float(dx), Y=float(dy))["Image"]
         if i:
-            copy = g.add("CompositorNodeRGBToBW", f"Edge Copy {i} Grey", Image=copy)["Val"]
+            copy = g.math("ADD", on_frame, g.add("CompositorNodeRGBToBW", f"Edge Copy {i} Grey", Image=copy)["Val"],
+                          name=f"Edge Copy {i} On Frame")
         faded = copy if fades[fade] is None else g.math("MULTIPLY", fades[fade], copy, name=f"Pass {i} Faded")
-        amount = g.math("MULTIPLY", faded, share, name=f"Pass {i} Share")
-        pass_light = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", amount, found, name=f"Pass {i}"), name=f"Pass {i} Light")
+        pass_light = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", faded, share, name=f"Pass {i}"), name=f"Pass {i} Light")
         lightness = pass_light if lightness is None else g.math("MULTIPLY", lightness, pass_light,
                                                                 name=f"Passes To {i}")
     line = g.math("SUBTRACT", 1.0, lightness, name="Line")
@@ -152,7 +146,7 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")
     lightness = g.math("SUBTRACT", 1.0, charcoal, name="Lightness")
     if edges:
-        line = build_edges(g, darkness, height, tooth, on_frame)
+        line = build_edges(g, height, tooth, on_frame)
         lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
                            name="Drawn Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")

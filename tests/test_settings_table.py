@@ -50,8 +50,8 @@ def test_group_sockets_take_range_and_default_from_the_driving_row():
               "Charcoal Strokes": inputs(strokes_spec()), "Charcoal Paper": inputs(paper_spec())}
     driving = [r for r in MATERIAL + PAPER if r.socket]
     assert {r.name for r in animated()} <= {r.name for r in driving}
-    # Reflected light drives a Math node of the material itself (no group input to check).
-    assert [r.name for r in driving if r.node not in groups] == ["reflected_light"]
+    # These drive Math nodes of the material itself (no group input to check).
+    assert [r.name for r in driving if r.node not in groups] == ["direction_variety", "reflected_light"]
     driving = [r for r in driving if r.node in groups]
     for row in driving:
         socket = groups[row.node][row.socket]

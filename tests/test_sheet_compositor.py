@@ -106,11 +106,23 @@ def test_aovs_are_registered_once(bpy_module):
     from charcoal.charcoal_addon.engine import sheet
 
     scene, _ = sphere_scene(32, ORTHO, segments=16, rings=8)
-    api.add_paper(scene)
+    aovs = bpy_module.context.view_layer.aovs
+
+    def names():
+        return sorted(a.name for a in aovs)
+
+    # Each pass costs render time: only those the sheet reads, once each, with their types.
+    api.add_paper(scene, edges=False)
+    assert names() == []
+    api.add_paper(scene, edges=True)
     api.add_paper(scene, paper_type="rough")
-    names = [a.name for a in bpy_module.context.view_layer.aovs]
-    assert sorted(names) == sorted(sheet.AOV_NAMES)
-    assert all(a.type == "VALUE" for a in bpy_module.context.view_layer.aovs)
+    assert names() == ["charcoal_contour", "charcoal_shade"]
+    api.add_paper(scene, colour="grey")  # toned: chalk
+    assert names() == ["charcoal_chalk", "charcoal_contour", "charcoal_shade"]
+    api.add_paper(scene, passes=True)  # for a compositor: every stage
+    assert names() == sorted(sheet.AOV_TYPES)
+    assert {a.name: a.type for a in aovs} == sheet.AOV_TYPES
+    assert sheet.AOV_TYPES["charcoal_contour"] == "COLOR"
 
 
 @pytest.mark.parametrize("changes", [{"paper_type": "canvas"}, {"colour": "red"}, {"tooth": 1.5}, {"depth": "x"}])
@@ -136,7 +148,7 @@ def test_lost_and_found_contour(bpy_module, tmp_path):
     api.add_paper(scene, edges=False)
     without = render(tmp_path, "no_edges", scene)
     api.add_paper(scene, edges=True)
-    assert scene.view_layers[0].use_pass_normal and scene.view_layers[0].use_pass_z
+    assert not scene.view_layers[0].use_pass_normal  # the material's contour pass is enough
     drawn = render(tmp_path, "edges", scene)
     line = without - drawn  # how much the contour darkened each pixel
     # Just outside the silhouette (r = 1 .. 1 + 3 px), where the plain drawing is bare paper.
@@ -161,14 +173,15 @@ def test_edges_on_and_off_keep_the_users_graph(bpy_module):
     output = compat.compositor_output(tree)
     api.add_paper(scene, edges=False)
     paper = tree.nodes["Charcoal Paper"]
-    assert "Normal" not in paper.inputs  # no contour nodes, no cost, without edges
+    assert "Contour Geometry" not in paper.inputs  # no contour nodes, no cost, without edges
     for edges in (True, False, True):
         api.add_paper(scene, edges=edges)  # the group is rebuilt: its links must survive
         paper = tree.nodes["Charcoal Paper"]
         assert output.inputs["Image"].links[0].from_node == paper
         assert paper.inputs["Image"].links[0].from_node.bl_idname == "CompositorNodeRLayers"
-        assert paper.inputs["Chalk"].is_linked
-        assert ("Normal" in paper.inputs and paper.inputs["Normal"].is_linked) == edges
+        assert not paper.inputs["Chalk"].is_linked  # white paper: no chalk pass to read
+        for name in ("Contour Geometry", "Shade"):
+            assert (name in paper.inputs and paper.inputs[name].is_linked) == edges
 
 
 def test_a_frame_larger_than_the_tile_is_not_cropped_or_repeated(bpy_module, tmp_path):

@@ -295,3 +295,21 @@ def test_operators_are_in_a_menu_for_f3_search(addon):
     from charcoal.charcoal_addon.ui import operators
 
     assert operators.menu_entry in bpy.types.VIEW3D_MT_object._dyn_ui_initialize()
+
+
+def test_ground_operator_adds_and_removes_with_undo_safe_errors(addon):
+    bpy = addon
+    from charcoal.charcoal_addon.engine import ground
+
+    before = set(bpy.data.objects.keys())
+    # No figures yet: an error report (bpy.ops raises it in a script), nothing made.
+    with pytest.raises(RuntimeError, match="needs figures"):
+        bpy.ops.charcoal.ground(action="ADD")
+    assert set(bpy.data.objects.keys()) == before
+    bpy.data.objects["Cube"].select_set(True)
+    assert bpy.ops.charcoal.apply_material() == {"FINISHED"}
+    assert bpy.ops.charcoal.ground(action="ADD", contact=0.3) == {"FINISHED"}
+    assert ground.GROUND_NAME in bpy.data.objects
+    assert bpy.ops.charcoal.ground(action="REMOVE") == {"FINISHED"}
+    assert not any(ground.is_ground(o) for o in bpy.data.objects)
+    assert bpy.ops.charcoal.ground(action="REMOVE") == {"FINISHED"}  # says there is none

@@ -167,6 +167,9 @@ def add_render_options(parser) -> None:
     parser.add_argument("--paper", action=argparse.BooleanOptionalAction, default=True,
                         help="emboss the paper on the frame (compositor); --no-paper for none")
     add_paper_options(parser)
+    parser.add_argument("--ground", action=argparse.BooleanOptionalAction, default=None,
+                        help="a ground that shows only the figures' cast and contact shadows, drawn in charcoal "
+                        "(default: on for a mesh or the built-in scene, off for a .blend)")
     parser.add_argument("--no-weld", dest="weld", action="store_false",
                         help="keep split vertices of imported meshes (welding smooths normals across seams)")
 

@@ -75,6 +75,7 @@ class RenderJob:
     blend: str | None = None
     collection: str | None = None
     current_file: bool = False
+    ground: bool | None = None  # None: on for a mesh or the built-in scene, off for a .blend
 
     def __post_init__(self):
         if self.light is not None:
@@ -125,7 +126,8 @@ class RenderJob:
                    resolution=None if keep_resolution else parse_resolution(args.resolution or "640x480"),
                    samples=args.samples, ortho=args.ortho, weld=args.weld, paper=paper,
                    frames=parse_frames(args.frames) if args.frames else None, turntable=args.turntable,
-                   blend=args.blend, collection=args.collection, current_file=args.current_file)
+                   blend=args.blend, collection=args.collection, current_file=args.current_file,
+                   ground=args.ground)
 
 
 def _scene_and_objects(job: RenderJob):
@@ -198,13 +200,15 @@ def run_render_job(job: RenderJob) -> Path:
     lights = [o for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN"]
     if settings.light in ("sun", "scene") and not any(o.type == "LIGHT" for o in scene.objects):
         lights = [scene_setup.add_sun(scene)]
-    if settings.light == "sun" and not settings.sun:
+    if settings.light in ("sun", "shadow") and not settings.sun:
         if not lights:
             raise CharcoalError("light 'sun' needs a Sun light in the scene")
         settings = settings.updated(sun=lights[0].name)
     if job.turntable:
         add_turntable(scene, objects, job.turntable)
     api.apply(objects, settings, scene=scene)
+    if job.ground if job.ground is not None else built:
+        api.add_ground(objects, scene=scene)
     if job.paper_settings is not None:
         api.add_paper(scene, **job.paper_settings.to_dict())
     api.check_output(job.output)  # still writable now the scene is built

@@ -74,12 +74,8 @@ NODE_OPTIONS = {
     "charcoal_nearest": (((4, 0), ("prop", "interpolation", "Nearest")),
                          ((4, 5), ("prop", "interpolation", "NEAREST")),
                          ((5, 0), ("inputs", {"Interpolation": "Nearest"}))),
-    # The sheet's contour (node_groups/sheet_compositor.py): a Sobel filter, 3 and 7 px fast (recursive) Gaussian blurs.
+    # The sheet's contour (node_groups/sheet_compositor.py): a Sobel filter.
     "charcoal_sobel": (((4, 0), ("prop", "filter_type", "SOBEL")), ((5, 0), ("inputs", {"Type": "Sobel"}))),
-    "charcoal_blur": (((4, 0), ("props", {"filter_type": "FAST_GAUSS", "size_x": 3, "size_y": 3})),
-                      ((5, 0), ("inputs", {"Type": "Fast Gaussian", "Size": (3.0, 3.0)}))),
-    "charcoal_blur_wide": (((4, 0), ("props", {"filter_type": "FAST_GAUSS", "size_x": 7, "size_y": 7})),
-                           ((5, 0), ("inputs", {"Type": "Fast Gaussian", "Size": (7.0, 7.0)}))),
 }
 WRAP_TILES_PAST_IMAGE = ((4, 0), False), ((4, 5), True)
 

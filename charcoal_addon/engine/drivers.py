@@ -51,6 +51,17 @@ def drive_sun_direction(node, sun) -> None:
         _drive(socket, -1, "d", [("d", "OBJECT", sun, f"matrix_world[2][{row}]")])
 
 
+def drive_light_energies(node, sun, overhead) -> None:
+    """Combine XYZ node := (the sun's strength, the overhead light's or 0): a ground divides
+    its light by them."""
+    _drive(node.inputs["X"], -1, "e", [("e", "OBJECT", sun, "data.energy")])
+    if overhead is None:
+        node.inputs["Y"].driver_remove("default_value")
+        node.inputs["Y"].default_value = 0.0
+    else:
+        _drive(node.inputs["Y"], -1, "e", [("e", "OBJECT", overhead, "data.energy")])
+
+
 def drive_frame_size(mapping_node, scene) -> None:
     """Mapping node scale := the render size in pixels, so Window coordinates become pixels."""
     scale = mapping_node.inputs["Scale"]

@@ -13,7 +13,8 @@ import bpy
 
 from ...node_groups import CharcoalSettings, enhance_spec, material_spec, smudge_spec
 from ...node_groups.charcoal_material import (CAMERA_FOCAL_NODE, CAMERA_TYPE_NODE, CURVE_NODE, IMAGE_NODE,
-                                            MAPPING_NODE, STROKE_IMAGE_NODES, SUN_NODE)
+                                            MAPPING_NODE, STROKE_IMAGE_NODES, SUN_ENERGY_NODE, SUN_NODE,
+                                            CONTACT_LIGHT)
 from ...node_groups.charcoal_strokes import strokes_spec
 from ...node_groups.settings_table import MATERIAL, animated, row
 from . import compat, drivers, images
@@ -90,10 +91,10 @@ def read_settings(material) -> CharcoalSettings:
 
 
 def _sun_object(settings: CharcoalSettings):
-    if settings.light != "sun":
+    if settings.light not in ("sun", "shadow"):
         return None
     if not settings.sun:
-        raise CharcoalError("light 'sun' needs a Sun object: set sun to its name")
+        raise CharcoalError(f"light {settings.light!r} needs a Sun object: set sun to its name")
     obj = bpy.data.objects.get(settings.sun)
     if obj is None or obj.type != "LIGHT" or obj.data.type != "SUN":
         raise CharcoalError(f"sun {settings.sun!r} is not a Sun light object in this file")
@@ -161,6 +162,8 @@ def set_settings(material, settings: CharcoalSettings, scene) -> bool:
         nodes["Grain UV"].uv_map = settings.uv_map
     if SUN_NODE in nodes:
         drivers.drive_sun_direction(nodes[SUN_NODE], sun)
+    if SUN_ENERGY_NODE in nodes:
+        drivers.drive_light_energies(nodes[SUN_ENERGY_NODE], sun, bpy.data.objects.get(CONTACT_LIGHT))
     if settings.grain_space == "screen":
         drivers.drive_frame_size(nodes[MAPPING_NODE], scene)
     _store(material, settings)

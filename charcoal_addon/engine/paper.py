@@ -101,7 +101,7 @@ def add(scene, settings: PaperSettings):
     for name, value in settings.socket_values().items():
         node.inputs[name].default_value = value
     scene[SETTINGS_KEY] = json.dumps(settings.to_dict())
-    wire_passes(scene, tree, node, settings.edges)
+    wire_passes(scene, tree, node, settings)
     if compat.pick(compat.WRAP_TILES_PAST_IMAGE):
         for image_node, spec in settings.image_specs().items():
             image = images.load_texture(spec)

@@ -1,31 +1,42 @@
 """The sheet's render passes: the material's AOVs on the view layer, wired into the paper group.
 
 The material writes float AOVs (charcoal_shade, charcoal_enhanced, charcoal_grain, charcoal_tone,
-charcoal_chalk); a view layer only renders the ones it lists, and the Render Layers node only
-offers a socket for a listed one. Adding the paper lists them (once) and links charcoal_chalk
-into the group's Chalk input. The Render Layers node must be in the same tree as the group
-(on 4.x it can only live in the scene's own compositor tree).
+charcoal_chalk) and a colour one (charcoal_contour); a view layer only renders the ones it
+lists, and the Render Layers node only offers a socket for a listed one. Each listed pass costs
+render time, so adding the paper lists only what the sheet reads (charcoal_chalk on toned paper;
+charcoal_contour and charcoal_shade with edges), or every one with the `passes` setting, and
+links them into the group. The Render Layers node must be in the same tree as the group (on
+4.x it can only live in the scene's own compositor tree).
 """
 
 from __future__ import annotations
 
-from ...node_groups.charcoal_material import AOVS
+from ...node_groups.charcoal_material import AOVS, CONTOUR_AOV
 
-AOV_NAMES = AOVS  # the material writes them (node_groups/charcoal_material.py)
+AOV_TYPES = {**{name: "VALUE" for name in AOVS}, CONTOUR_AOV: "COLOR"}  # the material writes them
 CHALK_AOV = "charcoal_chalk"
+SHADE_AOV = "charcoal_shade"
 
 
-def ensure_aovs(view_layer) -> list:
-    """List the charcoal AOVs on `view_layer` as VALUE passes; returns the names it added."""
+def needed_aovs(settings) -> list:
+    """The AOVs these paper settings read (or, with `passes`, every one)."""
+    if settings.passes:
+        return list(AOV_TYPES)
+    names = [CHALK_AOV] if settings.chalk_amount > 0 else []
+    return names + ([CONTOUR_AOV, SHADE_AOV] if settings.edges else [])
+
+
+def ensure_aovs(view_layer, names) -> list:
+    """List the AOVs `names` on `view_layer` with their types; returns the names it added."""
     added = []
-    for name in AOV_NAMES:
+    for name in names:
         aov = next((a for a in view_layer.aovs if a.name == name), None)
         if aov is None:
             aov = view_layer.aovs.add()  # add() then name: 4.2 to 5.3 alike
             aov.name = name
             added.append(name)
-        if aov.type != "VALUE":
-            aov.type = "VALUE"
+        if aov.type != AOV_TYPES[name]:
+            aov.type = AOV_TYPES[name]
     return added
 
 
@@ -40,22 +51,20 @@ def _link(tree, output, target) -> None:
         tree.links.new(output, target)
 
 
-def wire_passes(scene, tree, node, edges: bool = False) -> bool:
-    """Register the AOVs on the Render Layers node's view layer and feed charcoal_chalk into the
-    group's Chalk input; with `edges`, turn on the Normal and Z passes and feed them in too
-    (the passes stay on when edges go off: the user may use them). False (chalk stays 0) where the
-    tree has no Render Layers node."""
+def wire_passes(scene, tree, node, settings) -> bool:
+    """Register the AOVs the settings need on the Render Layers node's view layer and link them
+    into the group (charcoal_chalk into Chalk; with edges, the contour's two). False (chalk
+    stays 0, no contour) where the tree has no Render Layers node."""
     layers = render_layers(tree, scene)
     if layers is None:
         return False
     view_layer = scene.view_layers.get(layers.layer) or scene.view_layers[0]
-    ensure_aovs(view_layer)
-    if edges:  # the group has these inputs only with edges (see paper_spec)
-        view_layer.use_pass_normal = view_layer.use_pass_z = True
-        _link(tree, layers.outputs["Normal"], node.inputs["Normal"])
-        _link(tree, layers.outputs["Depth"], node.inputs["Depth Pass"])
-    output = layers.outputs.get(CHALK_AOV)
-    if output is None or not output.enabled:
-        return False
-    _link(tree, output, node.inputs["Chalk"])
-    return True
+    ensure_aovs(view_layer, needed_aovs(settings))
+    inputs = {CHALK_AOV: "Chalk", **({CONTOUR_AOV: "Contour Geometry", SHADE_AOV: "Shade"} if settings.edges else {})}
+    linked = False
+    for name, socket in inputs.items():
+        output = layers.outputs.get(name)
+        if output is not None and output.enabled:
+            _link(tree, output, node.inputs[socket])
+            linked = True
+    return linked

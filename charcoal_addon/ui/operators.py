@@ -228,6 +228,34 @@ class CHARCOAL_OT_paper(_Polled, bpy.types.Operator):
         return {"FINISHED"}
 
 
+class CHARCOAL_OT_ground(_Polled, bpy.types.Operator):
+    """Put a ground under the charcoal figures that shows only their cast and contact shadows, or take it away"""
+
+    bl_idname = "charcoal.ground"
+    bl_label = "Charcoal Ground"
+    bl_options = {"REGISTER", "UNDO"}
+
+    action: bpy.props.EnumProperty(items=[("ADD", "Add", "A ground under the figures: only their shadows are drawn"),
+                                          ("REMOVE", "Remove", "Take the ground away")])
+    contact: bpy.props.FloatProperty(name="Contact Shadow", default=0.5, min=0.0, max=1.0,
+                                     description="Darkness of the contact shadow under the figures (0: none)")
+
+    @classmethod
+    def unavailable(cls, context):
+        return "" if context.scene is not None else "No scene"
+
+    @reports_errors
+    def execute(self, context):
+        if self.action == "ADD":
+            api.add_ground(scene=context.scene, contact=self.contact)
+            self.report({"INFO"}, "Ground under the figures: their shadows are drawn on it")
+        elif api.remove_ground(context.scene):
+            self.report({"INFO"}, "Ground removed")
+        else:
+            self.report({"INFO"}, "This scene has no Charcoal ground")
+        return {"FINISHED"}
+
+
 class _ViewportRender(_Polled):
     @classmethod
     def unavailable(cls, context):
@@ -262,5 +290,5 @@ class CHARCOAL_OT_playblast(_ViewportRender, bpy.types.Operator):
 
 
 classes = (CHARCOAL_OT_apply_material, CHARCOAL_OT_remove_material, CHARCOAL_OT_apply_preset, CHARCOAL_OT_style_load, CHARCOAL_OT_style_save,
-           CHARCOAL_OT_style_remove, CHARCOAL_MT_styles, CHARCOAL_OT_paper, CHARCOAL_OT_preview,
+           CHARCOAL_OT_style_remove, CHARCOAL_MT_styles, CHARCOAL_OT_paper, CHARCOAL_OT_ground, CHARCOAL_OT_preview,
            CHARCOAL_OT_playblast)

@@ -79,6 +79,9 @@ def draw_settings(layout, context) -> None:
         for setting in PAPER_FIELDS:
             box.prop(paper, setting.name)
     row = layout.row(align=True)
+    row.operator("charcoal.ground", text="Ground", icon="MESH_PLANE").action = "ADD"
+    row.operator("charcoal.ground", text="", icon="X").action = "REMOVE"
+    row = layout.row(align=True)
     row.operator("charcoal.preview", icon="RENDER_STILL")
     row.operator("charcoal.playblast", icon="RENDER_ANIMATION")
 

@@ -244,8 +244,9 @@ def bench_coherence(size=192) -> list[dict]:
     return rows
 
 
-def bench_paper() -> list[dict]:
-    """Compositing the paper at 1920 x 1080 against the same render without it."""
+def bench_paper(repeat=5) -> list[dict]:
+    """Compositing the sheet at 1920 x 1080 against the same render without it (no paper, no
+    passes), measured alternately so drift hits both; the passes the sheet registers count."""
     import bpy
 
     from charcoal.charcoal_addon import api
@@ -253,19 +254,29 @@ def bench_paper() -> list[dict]:
     scene, objects, sun, _ = _bench_scene("small")
     scene.render.resolution_x, scene.render.resolution_y = 1920, 1080
     api.apply(objects, light="sun", sun=sun.name)
-    without = _render_seconds(bpy, repeat=3)
-    api.add_paper(scene)
-    bpy.ops.render.render(write_still=False)  # first composite builds the group's shaders
-    with_paper = _render_seconds(bpy, repeat=3)
-    api.add_paper(scene, edges=True)
-    bpy.ops.render.render(write_still=False)
-    with_edges = _render_seconds(bpy, repeat=3)
-    api.remove_paper(scene)
-    without = min(without, _render_seconds(bpy, repeat=2))
-    return [{"name": "render + paper compositing, 1920x1080", "seconds": with_paper, "baseline": "render alone",
-             "baseline_seconds": without, "ratio": with_paper / without, "extra_seconds": with_paper - without},
-            {"name": "render + paper + edges, 1920x1080", "seconds": with_edges, "baseline": "render alone",
-             "baseline_seconds": without, "ratio": with_edges / without, "aim": "<= 1.25"}]
+    view_layer = scene.view_layers[0]
+
+    def without():
+        api.remove_paper(scene)
+        while len(view_layer.aovs):
+            view_layer.aovs.remove(view_layer.aovs[0])
+
+    times = {"alone": [], "paper": [], "edges": []}
+    for round_ in range(repeat + 1):  # the first round builds the shaders: not counted
+        for state in times:
+            if state == "alone":
+                without()
+            else:
+                api.add_paper(scene, edges=state == "edges")
+            start = time.perf_counter()
+            bpy.ops.render.render(write_still=False)
+            if round_:
+                times[state].append(time.perf_counter() - start)
+    alone, paper, edges = (min(times[k]) for k in ("alone", "paper", "edges"))
+    return [{"name": "render + sheet (no edges), 1920x1080", "seconds": paper, "baseline": "render alone",
+             "baseline_seconds": alone, "ratio": paper / alone, "extra_seconds": paper - alone},
+            {"name": "render + sheet + edges (default), 1920x1080", "seconds": edges, "baseline": "render alone",
+             "baseline_seconds": alone, "ratio": edges / alone, "aim": "<= 1.25"}]
 
 
 def _read_png(path) -> np.ndarray:

@@ -1,0 +1,170 @@
+"""A ground under the figures that shows only their shadows, drawn in charcoal.
+
+A figure floating on white reads as a render. The ground is a large plane at the figures'
+lowest point with a Charcoal material in light 'shadow' (node_groups/charcoal_material.py):
+where the light reaches it, it is bare paper; in the figures' cast shadow and their contact
+shadow it goes through the same tone -> strokes path as the figures, with their style.
+Nothing else of the ground is drawn: it writes no contour pass, so the sheet draws no line on
+it, and its border and horizon do not show.
+
+The contact shadow is the shadow of a soft overhead Sun ("Charcoal Contact Light"): it pools
+under each figure, darkest where the figure meets the ground, and works with any camera
+(EEVEE's Ambient Occlusion node is screen-space: it misses an orthographic view and under
+overhangs). It is left out with light 'scene', where it would light the figures too.
+
+The shadow needs a real lamp. A figure lit by 'sun' or 'scene' casts with that Sun; 'key' and
+'headlight' are computed in the shader, so a Sun is made for them ("Charcoal Shadow Light"),
+parented to the camera along the same view-fixed direction, so the shadow falls where the
+drawing's light says. Everything made here is tagged and removed again by `remove`.
+"""
+
+from __future__ import annotations
+
+import bpy
+from mathutils import Matrix, Vector
+
+from ...node_groups.charcoal_material import CONTACT_LIGHT, KEY_LIGHT_VIEW
+from .messages import CharcoalError
+
+GROUND_NAME = "Charcoal Ground"
+LIGHT_NAME = "Charcoal Shadow Light"
+TAG = "charcoal_ground"  # on every ID made here: the ground object, its mesh, its lamp
+SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any framing
+CONTACT_ANGLE = 1.2  # radians: the overhead light's spread, how far the contact shadow reaches
+
+
+def is_ground(obj) -> bool:
+    return obj is not None and bool(obj.get(TAG))
+
+
+def figures_bounds(objects) -> tuple:
+    """(centre, radius, lowest z) of the objects' world bounding boxes."""
+    corners = [obj.matrix_world @ Vector(c) for obj in objects for c in obj.bound_box]
+    if not corners:
+        raise CharcoalError("the ground needs at least one mesh object to stand under")
+    low = Vector((min(c[i] for c in corners) for i in range(3)))
+    high = Vector((max(c[i] for c in corners) for i in range(3)))
+    centre = (low + high) / 2
+    return centre, max((high - low).length / 2, 1e-3), low.z
+
+
+def _tagged(id_block):
+    id_block[TAG] = True
+    return id_block
+
+
+def _plane(scene, centre, radius, z):
+    obj = bpy.data.objects.get(GROUND_NAME)
+    if obj is not None and not is_ground(obj):
+        raise CharcoalError(f"an object named {GROUND_NAME!r} is not Charcoal's ground: rename it first")
+    half = SIZE * radius / 2
+    verts = [(-half, -half, 0.0), (half, -half, 0.0), (half, half, 0.0), (-half, half, 0.0)]
+    if obj is None:
+        mesh = _tagged(bpy.data.meshes.new(GROUND_NAME))
+        mesh.from_pydata(verts, [], [(0, 1, 2, 3)])
+        obj = _tagged(bpy.data.objects.new(GROUND_NAME, mesh))
+    else:
+        for vertex, co in zip(obj.data.vertices, verts):
+            vertex.co = co
+        obj.data.update()
+    if scene.collection.objects.get(obj.name) is None:
+        scene.collection.objects.link(obj)
+    obj.location = (centre.x, centre.y, z)
+    obj.rotation_euler = (0.0, 0.0, 0.0)
+    obj.scale = (1.0, 1.0, 1.0)
+    # It only receives: it casts no shadow on the figures, and no picking it by mistake.
+    obj.visible_shadow = False
+    obj.hide_select = True
+    return obj
+
+
+def _lamp(scene, name):
+    """Charcoal's own Sun `name` in `scene` (made if missing)."""
+    sun = bpy.data.objects.get(name)
+    if sun is not None and not is_ground(sun):
+        raise CharcoalError(f"an object named {name!r} is not Charcoal's: rename it first")
+    if sun is None:
+        sun = _tagged(bpy.data.objects.new(name, _tagged(bpy.data.lights.new(name, "SUN"))))
+    if scene.collection.objects.get(sun.name) is None:
+        scene.collection.objects.link(sun)
+    return sun
+
+
+def _towards(sun) -> Vector:
+    """The world direction towards the Sun (its +Z), from its parent and basis as set now (the
+    depsgraph may not have updated matrix_world yet)."""
+    matrix = sun.matrix_basis
+    if sun.parent is not None:
+        matrix = sun.parent.matrix_world @ sun.matrix_parent_inverse @ matrix
+    return (matrix.to_3x3() @ Vector((0.0, 0.0, 1.0))).normalized()
+
+
+def _contact_light(scene, strength: float, sun) -> None:
+    """The overhead soft Sun, its energy `strength` x the shadow Sun's light on the ground now
+    (so strength 0.5 leaves a third of the light in the cast shadow); none at strength 0."""
+    if strength <= 0:
+        _remove_object(bpy.data.objects.get(CONTACT_LIGHT))
+        return
+    lamp = _lamp(scene, CONTACT_LIGHT)
+    lamp.parent = None
+    lamp.matrix_world = Matrix.Identity(4)  # +Z up: its light falls straight down
+    lamp.data.angle = CONTACT_ANGLE
+    facing = max(_towards(sun).z, 0.2)
+    lamp.data.energy = strength * sun.data.energy * facing
+
+
+def _view_light(scene, towards_light_in_view):
+    """A Sun parented to the camera whose light comes from `towards_light_in_view` (camera
+    space of the shader: x right, y up, z away from the viewer)."""
+    camera = scene.camera
+    if camera is None:
+        raise CharcoalError("the ground's shadow with a key light or headlight needs a scene camera")
+    sun = _lamp(scene, LIGHT_NAME)
+    sun.data.energy = 1.0
+    sun.data.angle = 0.05  # a slightly soft edge, as a drawn shadow's
+    # The shader's camera space looks along +z; the camera object's local space along -z.
+    x, y, z = towards_light_in_view
+    axis = Vector((x, y, -z)).normalized()
+    sun.parent = camera
+    sun.matrix_parent_inverse = Matrix.Identity(4)
+    sun.matrix_basis = axis.to_track_quat("Z", "Y").to_matrix().to_4x4()
+    return sun
+
+
+def shadow_light(scene, settings):
+    """The Sun whose shadows the ground shows, for figures with these settings."""
+    if settings.light == "sun":
+        return bpy.data.objects[settings.sun]
+    if settings.light == "scene":
+        suns = [o for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN" and not is_ground(o)]
+        if not suns:
+            raise CharcoalError("the ground's shadow with light 'scene' needs a Sun light in the scene")
+        return suns[0]
+    return _view_light(scene, (0.0, 0.0, -1.0) if settings.light == "headlight" else KEY_LIGHT_VIEW)
+
+
+def add(scene, objects, settings, contact: float):
+    """The ground under `objects`; returns (ground object, the settings for its material)."""
+    centre, radius, low = figures_bounds(objects)
+    sun = shadow_light(scene, settings)
+    _contact_light(scene, 0.0 if settings.light == "scene" else contact, sun)
+    ground = _plane(scene, centre, radius, low)
+    return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
+
+
+def _remove_object(obj) -> None:
+    if obj is None:
+        return
+    data = obj.data
+    bpy.data.objects.remove(obj)
+    if data is not None and data.users == 0:
+        (bpy.data.meshes if isinstance(data, bpy.types.Mesh) else bpy.data.lights).remove(data)
+
+
+def remove(scene=None) -> bool:
+    """Delete the ground, its mesh and the lamps made for it (those of `scene`, or of every
+    scene). True if any was."""
+    made = [o for o in (scene.objects if scene is not None else bpy.data.objects) if is_ground(o)]
+    for obj in made:
+        _remove_object(obj)
+    return bool(made)

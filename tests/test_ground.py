@@ -1,0 +1,156 @@
+"""The ground: only the figures' cast and contact shadows, drawn in charcoal; nothing else of it."""
+
+import numpy as np
+import pytest
+
+from scenes import render, sphere_scene, sun_rotation_towards
+
+pytestmark = pytest.mark.blender
+
+SIZE, ORTHO = 128, 6.0
+LIGHT = np.array([-1.0, 0.4, 1.0]) / np.linalg.norm([-1.0, 0.4, 1.0])  # towards the sun
+
+
+def _ground_points(size=SIZE, ortho=ORTHO):
+    """World (x, y) of each pixel's centre for the camera on +Z looking down (row 0 at the top)."""
+    c = (np.arange(size) + 0.5 - size / 2) * ortho / size
+    return np.meshgrid(c, -c)
+
+
+def _in_cube_shadow(x, y, z, half=1.0):
+    """Whether the ray from (x, y, z) towards the sun meets the cube [-half, half]^3 (slabs)."""
+    p = np.stack([x, y, np.full_like(x, z)])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        t1 = (-half - p) / LIGHT[:, None, None]
+        t2 = (half - p) / LIGHT[:, None, None]
+    near = np.minimum(t1, t2).max(axis=0)
+    far = np.maximum(t1, t2).min(axis=0)
+    return (far >= np.maximum(near, 0.0))
+
+
+def _cube_scene(bpy, light="sun", preset="lightly_shaded"):
+    from charcoal.charcoal_addon import api
+
+    scene, sphere = sphere_scene(SIZE, ORTHO, segments=16, rings=8)
+    bpy.data.objects.remove(sphere)
+    bpy.ops.mesh.primitive_cube_add(size=2.0)
+    cube = bpy.context.active_object
+    bpy.ops.object.light_add(type="SUN")
+    sun = bpy.context.active_object
+    sun.rotation_euler = sun_rotation_towards(tuple(LIGHT))
+    sun.data.angle = 0.0
+    mat = api.apply([cube], preset=preset, light=light, sun=sun.name if light == "sun" else "")
+    return scene, cube, sun, mat
+
+
+def test_the_ground_draws_the_cast_and_contact_shadow_and_nothing_else(bpy_module, tmp_path):
+    from charcoal.charcoal_addon import api
+
+    scene, cube, sun, _ = _cube_scene(bpy_module)
+    bare = render(tmp_path, "bare", scene, samples=2)
+    ground_material = api.add_ground(scene=scene)
+    assert api.settings_of(ground_material).light == "shadow"
+    assert api.settings_of(ground_material).sun == sun.name
+    drawn = render(tmp_path, "ground", scene, samples=2)
+    x, y = _ground_points()
+    outside = (np.abs(x) > 1.06) | (np.abs(y) > 1.06)  # the cube covers [-1, 1]^2 from above
+    shadow = _in_cube_shadow(x, y, -1.0) & outside
+    top = (np.abs(x) < 0.97) & (np.abs(y) < 0.97)
+    assert np.array_equal(drawn[top], bare[top])  # the figure is not touched
+    # Open ground, away from the shadow and the cube's foot: bare paper, like no ground at all.
+    far = outside & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0) & (np.hypot(x, y) > 2.2)
+    assert far.sum() > 2000
+    assert (np.abs(drawn[far] - bare[far]) <= 2 / 255).mean() >= 0.97
+    # The cast shadow (its core, off the cube's foot) is drawn: dark, with strokes in it.
+    core = shadow & _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
+    assert core.sum() > 200
+    assert 1.0 - drawn[core].mean() > 0.25
+    assert drawn[core].std() > 0.08  # marks and paper between them, not a flat CG shadow
+    # The contact shadow: a band along the foot of the lit side (no cast shadow there).
+    foot = (x > -1.2) & (x < -1.04) & (np.abs(y) < 0.6)
+    assert not shadow[foot].any()
+    assert 1.0 - drawn[foot].mean() > 0.05 + (1.0 - drawn[far].mean())
+
+
+def test_no_contour_on_the_ground(bpy_module, tmp_path):
+    """The ground's border and horizon draw no line; the figure keeps its contour."""
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+
+    scene, cube, sun, _ = _cube_scene(bpy_module)
+    camera = scene.camera
+    camera.data.type = "PERSP"
+    camera.location = (0.0, -14.0, 3.0)  # low: the ground runs to the horizon inside the frame
+    camera.rotation_euler = (Vector((0.0, 0.0, 0.0)) - camera.location).to_track_quat("-Z", "Y").to_euler()
+    api.add_ground(scene=scene)
+    api.add_paper(scene, edges=False)
+    without = render(tmp_path, "no_edges", scene)
+    api.add_paper(scene, edges=True)
+    lined = render(tmp_path, "edges", scene)
+    line = without - lined
+    rows_with_line = (line > 0.15).sum(axis=1)
+    # The horizon (the plane's far edge) is a full-width depth break: no row carries a line
+    # across most of the frame; the cube's contour is drawn.
+    assert rows_with_line.max() < SIZE * 0.4
+    assert (line > 0.15).sum() > 30
+
+
+def test_the_ground_follows_the_key_light_and_comes_off_with_the_figures(bpy_module, tmp_path):
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import ground
+
+    scene, cube, sun, mat = _cube_scene(bpy_module, light="key")
+    api.add_ground(scene=scene)
+    api.add_ground(scene=scene, contact=0.2)  # again: moved and changed, not doubled
+    made = [o for o in bpy_module.data.objects if ground.is_ground(o)]
+    assert sorted(o.name for o in made) == sorted([ground.LIGHT_NAME, ground.GROUND_NAME, ground.CONTACT_LIGHT])
+    lamp = bpy_module.data.objects[ground.LIGHT_NAME]
+    assert lamp.parent == scene.camera  # view-fixed, as the key light
+    # Its light comes from where the key light's N.L says: the upper left, in front.
+    bpy_module.context.view_layer.update()
+    towards = lamp.matrix_world.to_3x3() @ __import__("mathutils").Vector((0.0, 0.0, 1.0))
+    view = scene.camera.matrix_world.to_3x3().inverted() @ towards
+    assert view.x < -0.3 and view.y > 0.3 and view.z > 0.5
+    assert bpy_module.data.objects[ground.CONTACT_LIGHT].data.energy < 0.2
+    assert api.remove([cube], scene=scene) == 1
+    assert not any(ground.is_ground(o) for o in bpy_module.data.objects)
+    assert ground.GROUND_NAME not in bpy_module.data.materials
+    assert ground.LIGHT_NAME not in bpy_module.data.lights
+
+
+def test_ground_input_is_validated(bpy_module):
+    from charcoal.charcoal_addon import api
+
+    scene, cube, sun, mat = _cube_scene(bpy_module)
+    before = set(bpy_module.data.objects.keys())
+    for kwargs in ({"contact": -1.0}, {"contact": "x"}, {"nonsense": 1}, {"light": "shadow"}, {"gamma": -2}):
+        with pytest.raises(api.CharcoalError) as error:
+            api.add_ground(scene=scene, **kwargs)
+        assert "\n" not in str(error.value)
+    assert set(bpy_module.data.objects.keys()) == before
+    api.remove([cube], scene=scene)
+    with pytest.raises(api.CharcoalError, match="figures"):
+        api.add_ground(scene=scene)
+
+
+def test_cast_shadows_with_scene_lights_are_drawn_in_strokes(bpy_module, tmp_path):
+    """light 'scene': a ball's shadow on the cube's top goes through the tone -> strokes path."""
+    from charcoal.charcoal_addon import api
+
+    scene, cube, sun, _ = _cube_scene(bpy_module, light="scene")
+    bpy_module.ops.mesh.primitive_uv_sphere_add(radius=0.45, location=(0.0, 0.0, 1.9), segments=32, ring_count=16)
+    ball = bpy_module.context.active_object
+    api.apply([cube, ball], preset="lightly_shaded", light="scene")
+    drawn = render(tmp_path, "scene", scene, samples=2)
+    x, y = _ground_points()
+    top = (np.abs(x) < 0.95) & (np.abs(y) < 0.95) & (np.hypot(x, y) > 0.55)  # the cube's top, not the ball
+    # The ball's shadow on the top (z = 1): the ray towards the sun passes within 0.45 of its centre.
+    p = np.stack([x, y, np.ones_like(x)]) - np.array([0.0, 0.0, 1.9])[:, None, None]
+    along = np.tensordot(LIGHT, p, axes=1)
+    miss = np.sqrt(np.maximum((p ** 2).sum(axis=0) - along ** 2, 0.0))
+    shadowed = top & (along < 0) & (miss < 0.35)
+    lit = top & (miss > 0.6)
+    assert shadowed.sum() > 40 and lit.sum() > 400
+    assert drawn[lit].mean() - drawn[shadowed].mean() > 0.25
+    assert drawn[shadowed].std() > 0.08  # strokes, not a flat rendered shadow
