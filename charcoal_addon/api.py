@@ -282,8 +282,12 @@ def add_ground(objects=None, *, scene=None, material=None, contact=0.5, **change
     if base.light == "shadow":
         raise CharcoalError("add_ground draws the shadows of figures lit by key, headlight, sun or scene")
     charcoal_material.check(base)
+    charcoal_ground.check(scene, figures, base)
+    existing = _material_named(charcoal_ground.GROUND_NAME)  # a linked one is refused here, first
+    if existing is not None and not charcoal_material.is_charcoal(existing):
+        raise CharcoalError(f"a material named {charcoal_ground.GROUND_NAME!r} is not Charcoal's: rename it first")
     ground, settings = charcoal_ground.add(scene, figures, base, float(contact))
-    mat = _material_named(charcoal_ground.GROUND_NAME) or bpy.data.materials.new(charcoal_ground.GROUND_NAME)
+    mat = existing or bpy.data.materials.new(charcoal_ground.GROUND_NAME)
     charcoal_material.set_settings(mat, settings, scene)
     ground.data.materials.clear()
     ground.data.materials.append(mat)

@@ -154,3 +154,17 @@ def test_cast_shadows_with_scene_lights_are_drawn_in_strokes(bpy_module, tmp_pat
     assert shadowed.sum() > 40 and lit.sum() > 400
     assert drawn[lit].mean() - drawn[shadowed].mean() > 0.25
     assert drawn[shadowed].std() > 0.08  # strokes, not a flat rendered shadow
+
+
+def test_a_foreign_object_with_the_grounds_name_is_left_alone(bpy_module):
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import ground
+
+    scene, cube, sun, _ = _cube_scene(bpy_module)
+    bpy_module.ops.mesh.primitive_plane_add()
+    bpy_module.context.active_object.name = ground.CONTACT_LIGHT  # the user's own object
+    before = set(bpy_module.data.objects.keys()), set(bpy_module.data.lights.keys()), set(bpy_module.data.materials.keys())
+    with pytest.raises(api.CharcoalError, match="rename it first"):
+        api.add_ground(scene=scene)
+    assert (set(bpy_module.data.objects.keys()), set(bpy_module.data.lights.keys()),
+            set(bpy_module.data.materials.keys())) == before

@@ -30,7 +30,7 @@ GROUND_NAME = "Charcoal Ground"
 LIGHT_NAME = "Charcoal Shadow Light"
 TAG = "charcoal_ground"  # on every ID made here: the ground object, its mesh, its lamp
 SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any framing
-CONTACT_ANGLE = 1.2  # radians: the overhead light's spread, how far the contact shadow reaches
+CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
 
 
 def is_ground(obj) -> bool:
@@ -143,8 +143,23 @@ def shadow_light(scene, settings):
     return _view_light(scene, (0.0, 0.0, -1.0) if settings.light == "headlight" else KEY_LIGHT_VIEW)
 
 
+def check(scene, objects, settings) -> None:
+    """Raise CharcoalError if the ground cannot be made here (before anything is made)."""
+    figures_bounds(objects)
+    for name in (GROUND_NAME, LIGHT_NAME, CONTACT_LIGHT):
+        obj = bpy.data.objects.get(name)
+        if obj is not None and not is_ground(obj):
+            raise CharcoalError(f"an object named {name!r} is not Charcoal's: rename it first")
+    if settings.light in ("key", "headlight") and scene.camera is None:
+        raise CharcoalError("the ground's shadow with a key light or headlight needs a scene camera")
+    if settings.light == "scene" and not any(o.type == "LIGHT" and o.data.type == "SUN" and not is_ground(o)
+                                             for o in scene.objects):
+        raise CharcoalError("the ground's shadow with light 'scene' needs a Sun light in the scene")
+
+
 def add(scene, objects, settings, contact: float):
     """The ground under `objects`; returns (ground object, the settings for its material)."""
+    check(scene, objects, settings)
     centre, radius, low = figures_bounds(objects)
     sun = shadow_light(scene, settings)
     _contact_light(scene, 0.0 if settings.light == "scene" else contact, sun)
