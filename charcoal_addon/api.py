@@ -256,13 +256,13 @@ def remove_paper(scene=None) -> bool:
     return removed
 
 
-def add_ground(objects=None, *, scene=None, material=None, contact=0.5, **changes):
+def add_ground(objects=None, *, scene=None, material=None, contact=1.0, **changes):
     """A ground under the figures that shows only their cast and contact shadows, drawn with
     their material's strokes (nothing else of it is drawn); returns its material.
 
     objects: the figures (default: the scene's charcoal objects); material: whose style the
     shadows are drawn in (default: the first figure's charcoal material); contact: darkness of
-    the contact shadow, 0 (none) to 1 (0.5: a third of the light stays in the cast shadow);
+    the contact shadow, 0 (none) to 1 (as dark as the cast shadow; half the light stays in each);
     changes: material settings for the ground (any style setting). Adding again moves it under
     the figures as they stand now."""
     scene = _scene(scene)
@@ -287,6 +287,11 @@ def add_ground(objects=None, *, scene=None, material=None, contact=0.5, **change
     if existing is not None and not charcoal_material.is_charcoal(existing):
         raise CharcoalError(f"a material named {charcoal_ground.GROUND_NAME!r} is not Charcoal's: rename it first")
     ground, settings = charcoal_ground.add(scene, figures, base, float(contact))
+    if settings.grain_space == "object":  # the ground's own view plane: strokes in the picture plane
+        bpy.context.view_layer.update()
+        plane, scale = camera.object_grain_plane(scene, ground)
+        settings = settings.updated(object_plane=plane, object_scale=scale,
+                                    zoom_reference=camera.pixels_per_unit(scene, ground.matrix_world.translation))
     mat = existing or bpy.data.materials.new(charcoal_ground.GROUND_NAME)
     charcoal_material.set_settings(mat, settings, scene)
     ground.data.materials.clear()

@@ -21,7 +21,7 @@ from .charcoal_shader import ENHANCE, SMUDGE
 from .charcoal_strokes import STROKES
 from .graph import Graph
 from .settings import CharcoalSettings
-from .settings_table import ENHANCE_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
+from .settings_table import ENHANCE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -136,6 +136,16 @@ def _grain_position(g: Graph, space: str):
                  Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
 
+def _jittered(g: Graph, shade, position):
+    """shade + (noise - 1/2) x jitter: a fine noise of a few pixels moves where each tone ends,
+    so a hard band edge (toon's step) comes out ragged, as strokes stopping by hand."""
+    noise = g.add("ShaderNodeTexNoise", "Jitter Noise", {"noise_dimensions": "3D"}, "Jitter noise",
+                  Vector=position, Scale=0.2, Detail=1.0)["Fac"]
+    wobble = g.math("MULTIPLY", g.math("SUBTRACT", noise, 0.5, name="Centred Jitter"), 0.0, name=JITTER_NODE,
+                    label="Tone jitter")
+    return g.math("ADD", shade, wobble, name="Jittered Shade")
+
+
 def _turned_per_object(g: Graph, position):
     """The grain position turned about its origin by an angle of each object's own (Object
     Info's random, times the variety): an artist hatches each thing in its own direction, not
@@ -217,8 +227,10 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     geometry = g.add("ShaderNodeNewGeometry", "Geometry")
     normal = _shading_normal(g, geometry)
     shade = _reflected(g, _light_stage(g, light, geometry, normal))
-    curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     position = _grain_position(g, space)
+    if mode == "strokes":
+        shade = _jittered(g, shade, position)
+    curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     enhance = g.add("ShaderNodeGroup", ENHANCE_NODE, {"node_tree": Ref("node_group", ENHANCE)},
                     Shade=shade, **{"Curve Shade": curve["Value"],
                                     "Grain Position": position if mode == "paper" else _turned_per_object(g, position)})

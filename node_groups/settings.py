@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import asdict, fields, replace
 
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
-from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, ZOOM_NODE, table_fields
+from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
@@ -109,7 +109,7 @@ class CharcoalSettings:
         (animatable ones included: the value their driver gives)."""
         values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
                   for row in MATERIAL if row.socket
-                  and (row.node not in (STROKES_NODE, VARIETY_NODE) or self.grain_mode == "strokes")}
+                  and (row.node not in (STROKES_NODE, VARIETY_NODE, JITTER_NODE) or self.grain_mode == "strokes")}
         spec = self.texture_spec()
         values[(ENHANCE_NODE, "Texture Width")] = float(spec.width)
         values[(ENHANCE_NODE, "Texture Height")] = float(spec.height)
@@ -134,7 +134,7 @@ PRESETS = {
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).
     "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12),
-    "toon": CharcoalSettings(operator="step", levels=2, paper_light=0.9, hatching=0.3, smudge=0.5),  # section 6
+    "toon": CharcoalSettings(operator="step", levels=2, paper_light=0.9, hatching=0.3, smudge=0.5, tone_jitter=0.12),  # section 6
 }
 
 

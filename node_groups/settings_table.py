@@ -31,6 +31,7 @@ STROKES_NODE = "Charcoal Strokes"
 REFLECTED_NODE = "Reflected Light"
 ZOOM_NODE = "Zoom Octave"
 VARIETY_NODE = "Direction Variety"
+JITTER_NODE = "Tone Jitter"
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
@@ -175,6 +176,9 @@ MATERIAL = (
             socket="Value_001", expression=DEGREES, flag="--direction-variety",
             help="strokes: how far the hatching direction turns from one object to the next", section="Strokes",
             label="Direction Variety"),
+    Setting("tone_jitter", "float", 0.0, hard=(0.0, 0.5), animates=True, node=JITTER_NODE, socket="Value_001",
+            flag="--tone-jitter", help="strokes: how far the hand wavers where a tone ends (ragged edges of toon bands)",
+            section="Strokes", label="Tone Jitter"),
     Setting("hatching", "float", 0.5, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Hatching",
             flag="--hatching", help="strokes: cross-hatching in the darks", section="Strokes", label="Hatching"),
     Setting("softness", "float", 0.06, hard=(0.005, 0.5), animates=True, node=STROKES_NODE, socket="Softness",
@@ -258,7 +262,7 @@ PAPER = (
             "white and cream)", section="Paper", label="Chalk"),
     Setting("edges", "bool", True, flag="--edges", help="lost-and-found contour from the material's charcoal_contour pass",
             section="Paper", label="Edges"),
-    Setting("edge_weight", "float", 0.9, hard=(0.0, 1.0), flag="--edge-weight",
+    Setting("edge_weight", "float", 0.75, hard=(0.0, 1.0), flag="--edge-weight",
             help="the contour's darkness on the shadow side", section="Paper", label="Edge Weight"),
     Setting("passes", "bool", False, flag="--passes",
             help="register every stage pass (charcoal_shade, _enhanced, _grain, _tone) for compositing; off: only the "

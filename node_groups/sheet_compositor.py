@@ -25,6 +25,7 @@ TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
 LOST = 0.12  # the weight of a contour on the lightest side: faint, not gone
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
+CHALK_TOOTH, CHALK_COVER = 0.9, 0.8  # chalk: how much the tooth catches, how opaque it is at most
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -43,13 +44,19 @@ def clamp01(g: Graph, value, name: str):
     return g.math("MAXIMUM", g.math("MINIMUM", value, 1.0, name=f"{name} Top"), 0.0, name=name)
 
 
-def tiled(g: Graph, node_name: str, label: str):
-    """An image tiled over the frame at its native pixels; returns its grey value."""
+def tiled(g: Graph, node_name: str, label: str, offsets=((0.0, 0.0),)):
+    """An image tiled over the frame at its native pixels, once per offset (pixels): its grey
+    value there (a list of them when more than one offset is given)."""
     image = g.add("CompositorNodeImage", node_name, label=label)
-    # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
-    tile = g.add("CompositorNodeTranslate", f"Tile {node_name}", {"charcoal_wrap": True, "charcoal_nearest": True},
-                 "Tile at native pixels", Image=image["Image"], X=0.0, Y=0.0)
-    return g.add("CompositorNodeRGBToBW", f"{node_name} Grey", Image=tile["Image"])["Val"]
+    greys = []
+    for i, (dx, dy) in enumerate(offsets):
+        suffix = f" {i}" if i else ""
+        # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
+        tile = g.add("CompositorNodeTranslate", f"Tile {node_name}{suffix}", {"charcoal_wrap": True,
+                                                                            "charcoal_nearest": True},
+                     "Tile at native pixels", Image=image["Image"], X=float(dx), Y=float(dy))
+        greys.append(g.add("CompositorNodeRGBToBW", f"{node_name} Grey{suffix}", Image=tile["Image"])["Val"])
+    return greys[0] if len(greys) == 1 else greys
 
 
 def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
@@ -93,15 +100,27 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
                              1.0 / 0.35, name="Tone Gain"), "Tone")
     found = g.math("MULTIPLY", weight, g.math("MULTIPLY_ADD", tone, 1.0 - LOST, LOST, name="Lost Or Found"),
                    name="Edge Weight")
-    # Weighted where the figure is, before the copies move it off the figure by a pixel or two.
-    edge = g.math("MULTIPLY", sharp, found, name="Weighted Edge")
-    wobble = g.math("ADD", on_frame, tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)"), name="Wobble On Frame")
-    fades = {"whole": None, "up": wobble,
-             "down": g.math("SUBTRACT", 1.0, wobble, name="Fade Down")}
+    # Weighted where the figure is, then widened a pixel each way, so the line straddles the
+    # silhouette (the filters mark only the figure's side), before the passes move it about.
+    weighted = g.math("MULTIPLY", sharp, found, name="Weighted Edge")
+    edge = weighted
+    for i, (dx, dy) in enumerate(((1, 0), (-1, 0), (0, 1), (0, -1))):
+        moved = g.add("CompositorNodeRGBToBW", f"Edge Widen {i} Grey", Image=g.add(
+            "CompositorNodeTranslate", f"Edge Widen {i}", {}, "Widen", Image=weighted, X=float(dx), Y=float(dy))["Image"])
+        edge = g.math("MAXIMUM", edge, g.math("ADD", on_frame, moved["Val"], name=f"Edge Widen {i} On Frame"),
+                      name=f"Edge Widened {i}")
+    # The slow noise twice, far apart on its tile (two unrelated fields): where the hand pressed.
+    slow, other = (g.math("ADD", on_frame, grey, name=f"Wobble {i} On Frame")
+                   for i, grey in enumerate(tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)", ((0, 0), (173, 91)))))
+    fades = {"pressed": g.math("MULTIPLY_ADD", other, 0.65, 0.35, name="Pressure"),
+             "eased": g.math("SUBTRACT", 1.0, other, name="Eased"), "up": slow,
+             "down": g.math("SUBTRACT", 1.0, slow, name="Fade Down")}
     lightness = None
-    # (dx, dy, share, how the slow noise fades it): the hand's two or three tries at the line.
-    for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.9, "whole"), (1, -1, 0.7, "whole"), (2, -1, 0.6, "up"),
-                                               (-1, 2, 0.6, "down"))):
+    # (dx, dy, share, how the slow noise fades it): the hand's tries at the line, each heavier in
+    # some places and lighter or gone in others, so the weight changes along the line.
+    # Spread over 2-4 pixels and off the exact silhouette here and there: not a traced hairline.
+    for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.75, "pressed"), (1, 1, 0.55, "eased"), (2, -2, 0.5, "up"),
+                                               (-2, 2, 0.5, "down"))):
         # The fade comes first: a node takes its first input's domain, and a shifted copy's
         # domain would leave a black band along the frame's border.
         copy = edge if i == 0 else g.add("CompositorNodeTranslate", f"Edge Copy {i}", {}, "Offset copy", Image=edge,
@@ -109,7 +128,7 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
         if i:
             copy = g.math("ADD", on_frame, g.add("CompositorNodeRGBToBW", f"Edge Copy {i} Grey", Image=copy)["Val"],
                           name=f"Edge Copy {i} On Frame")
-        faded = copy if fades[fade] is None else g.math("MULTIPLY", fades[fade], copy, name=f"Pass {i} Faded")
+        faded = g.math("MULTIPLY", fades[fade], copy, name=f"Pass {i} Faded")
         pass_light = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", faded, share, name=f"Pass {i}"), name=f"Pass {i} Light")
         lightness = pass_light if lightness is None else g.math("MULTIPLY", lightness, pass_light,
                                                                 name=f"Passes To {i}")
@@ -140,7 +159,9 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     darkness = g.math("SUBTRACT", 1.0, display, name="Darkness")
     charcoal = caught(g, darkness, height, tooth, "Charcoal")
     chalk_wanted = g.math("MULTIPLY", clamp01(g, chalk, "Clamp Chalk"), chalk_amount, name="Chalk Wanted")
-    chalk_on = caught(g, chalk_wanted, height, tooth, "Chalk")
+    # Chalk is drier than charcoal: it sits on the peaks (a larger tooth share) and never covers
+    # the paper completely, so the paper's colour shows through it.
+    chalk_on = g.math("MULTIPLY", caught(g, chalk_wanted, height, CHALK_TOOTH, "Chalk"), CHALK_COVER, name="Chalk Laid")
 
     shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief_grey, name="Shadow"), 2.0, name="Compress Near White")
     bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")

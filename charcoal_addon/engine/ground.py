@@ -30,6 +30,8 @@ GROUND_NAME = "Charcoal Ground"
 LIGHT_NAME = "Charcoal Shadow Light"
 TAG = "charcoal_ground"  # on every ID made here: the ground object, its mesh, its lamp
 SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any framing
+GROUND_TONES = ((0.0, 0.05), (0.3, 0.05), (0.36, 0.3), (0.62, 0.3), (0.68, 1.0), (1.0, 1.0))
+GROUND_STROKE_ANGLE = 15.0  # degrees from the picture's horizontal
 CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
 
 
@@ -101,7 +103,8 @@ def _towards(sun) -> Vector:
 
 def _contact_light(scene, strength: float, sun) -> None:
     """The overhead soft Sun, its energy `strength` x the shadow Sun's light on the ground now
-    (so strength 0.5 leaves a third of the light in the cast shadow); none at strength 0."""
+    (so at strength 1 half the light is left in the cast shadow, half in the contact
+    shadow, none where they meet); none at strength 0."""
     if strength <= 0:
         _remove_object(bpy.data.objects.get(CONTACT_LIGHT))
         return
@@ -164,6 +167,16 @@ def add(scene, objects, settings, contact: float):
     sun = shadow_light(scene, settings)
     _contact_light(scene, 0.0 if settings.light == "scene" else contact, sun)
     ground = _plane(scene, centre, radius, low)
+    # An artist lays a cast shadow as one flat tone, hatched in one direction, flatter than the
+    # figures' strokes (the receding plane), darker where the contact shadow joins it; not a
+    # rendered penumbra. So a curve of three flat tones with steep steps (GROUND_TONES: open
+    # ground, at least 2/3 of the light, is bare paper; the contact or the cast shadow alone,
+    # about half of it, a mid-dark 0.3; both, the darkest),
+    # their edges made ragged by the tone jitter; no cross-hatching, no per-object turn.
+    # The cast shadow alone keeps contact / (1 + contact) of the light: 1/2 at contact 1.
+    if settings.grain_mode == "strokes":
+        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=0.1, hatching=0.0, direction_variety=0.0,
+                                    stroke_angle=GROUND_STROKE_ANGLE)
     return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
 
 

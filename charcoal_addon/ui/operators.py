@@ -202,58 +202,56 @@ def menu_entry(self, context):
     self.layout.operator("charcoal.paper", text="Add Charcoal Paper").action = "ADD"
 
 
-class CHARCOAL_OT_paper(_Polled, bpy.types.Operator):
+class _SceneAddOrRemove(_Polled):
+    """An operator that adds a scene-wide thing or takes it away: `add` and `remove` return
+    the message to report."""
+
+    bl_options = {"REGISTER", "UNDO"}
+
+    @classmethod
+    def unavailable(cls, context):
+        return "" if context.scene is not None else "No scene"
+
+    @reports_errors
+    def execute(self, context):
+        message = self.add(context) if self.action == "ADD" else self.remove(context)
+        self.report({"INFO"}, message)
+        return {"FINISHED"}
+
+
+class CHARCOAL_OT_paper(_SceneAddOrRemove, bpy.types.Operator):
     """Put the paper on the frame, or take it off (compositor)"""
 
     bl_idname = "charcoal.paper"
     bl_label = "Charcoal Paper"
-    bl_options = {"REGISTER", "UNDO"}
 
     action: bpy.props.EnumProperty(items=[("ADD", "Add", "Emboss the paper on the frame"),
                                           ("REMOVE", "Remove", "Take the paper off")])
 
-    @classmethod
-    def unavailable(cls, context):
-        return "" if context.scene is not None else "No scene"
+    def add(self, context):
+        return f"Paper on the frame (strength {api.add_paper(context.scene).strength:g})"
 
-    @reports_errors
-    def execute(self, context):
-        if self.action == "ADD":
-            settings = api.add_paper(context.scene)
-            self.report({"INFO"}, f"Paper on the frame (strength {settings.strength:g})")
-        elif api.remove_paper(context.scene):
-            self.report({"INFO"}, "Paper removed; compositor links restored")
-        else:
-            self.report({"INFO"}, "This scene has no paper")
-        return {"FINISHED"}
+    def remove(self, context):
+        return "Paper removed; compositor links restored" if api.remove_paper(context.scene) else "This scene has no paper"
 
 
-class CHARCOAL_OT_ground(_Polled, bpy.types.Operator):
+class CHARCOAL_OT_ground(_SceneAddOrRemove, bpy.types.Operator):
     """Put a ground under the charcoal figures that shows only their cast and contact shadows, or take it away"""
 
     bl_idname = "charcoal.ground"
     bl_label = "Charcoal Ground"
-    bl_options = {"REGISTER", "UNDO"}
 
     action: bpy.props.EnumProperty(items=[("ADD", "Add", "A ground under the figures: only their shadows are drawn"),
                                           ("REMOVE", "Remove", "Take the ground away")])
-    contact: bpy.props.FloatProperty(name="Contact Shadow", default=0.5, min=0.0, max=1.0,
+    contact: bpy.props.FloatProperty(name="Contact Shadow", default=1.0, min=0.0, max=1.0,
                                      description="Darkness of the contact shadow under the figures (0: none)")
 
-    @classmethod
-    def unavailable(cls, context):
-        return "" if context.scene is not None else "No scene"
+    def add(self, context):
+        api.add_ground(scene=context.scene, contact=self.contact)
+        return "Ground under the figures: their shadows are drawn on it"
 
-    @reports_errors
-    def execute(self, context):
-        if self.action == "ADD":
-            api.add_ground(scene=context.scene, contact=self.contact)
-            self.report({"INFO"}, "Ground under the figures: their shadows are drawn on it")
-        elif api.remove_ground(context.scene):
-            self.report({"INFO"}, "Ground removed")
-        else:
-            self.report({"INFO"}, "This scene has no Charcoal ground")
-        return {"FINISHED"}
+    def remove(self, context):
+        return "Ground removed" if api.remove_ground(context.scene) else "This scene has no Charcoal ground"
 
 
 class _ViewportRender(_Polled):
