@@ -172,7 +172,7 @@ MATERIAL = (
     Setting("darkest", "float", 0.13, hard=(0.0, 0.9), animates=True, node=STROKES_NODE, socket="Darkest",
             flag="--darkest", help="strokes: tone of the heaviest charcoal (matte, never black)",
             section="Strokes", label="Darkest"),
-    Setting("direction_variety", "float", 40.0, hard=(0.0, 180.0), unit="degrees", animates=True, node=VARIETY_NODE,
+    Setting("direction_variety", "float", 70.0, hard=(0.0, 180.0), unit="degrees", animates=True, node=VARIETY_NODE,
             socket="Value_001", expression=DEGREES, flag="--direction-variety",
             help="strokes: how far the hatching direction turns from one object to the next", section="Strokes",
             label="Direction Variety"),

@@ -25,7 +25,10 @@ TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
 LOST = 0.12  # the weight of a contour on the lightest side: faint, not gone
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
-CHALK_TOOTH, CHALK_COVER = 0.9, 0.8  # chalk: how much the tooth catches, how opaque it is at most
+CHALK_TOOTH, CHALK_COVER = 0.9, 0.65  # chalk: how much the tooth catches, how opaque it is at most
+# How much of a line the tooth breaks: at 0.8 viewers saw "a chain of even dots"; the pressure
+# along the line now breaks it, the tooth only roughens it.
+LINE_TOOTH = 0.45
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -133,9 +136,9 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
         lightness = pass_light if lightness is None else g.math("MULTIPLY", lightness, pass_light,
                                                                 name=f"Passes To {i}")
     line = g.math("SUBTRACT", 1.0, lightness, name="Line")
-    # A line is the stick's edge dragged over the paper: most of it lands on the tooth (more than
-    # the sheet's tooth share), so a faint, lost line breaks into the peaks.
-    return caught(g, line, tooth_height, 0.8, "Line")
+    # A line is the stick's edge dragged over the paper: part of it lands on the tooth, so a
+    # faint, lost line breaks into the peaks.
+    return caught(g, line, tooth_height, LINE_TOOTH, "Line")
 
 
 def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = False):
