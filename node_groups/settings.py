@@ -134,7 +134,10 @@ PRESETS = {
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).
     "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12),
-    "toon": CharcoalSettings(operator="step", levels=2, paper_light=0.9, hatching=0.3, smudge=0.5, tone_jitter=0.12),  # section 6
+    # Toon as a value study: three flat tones whose edges are ragged strokes, not cel-shading
+    # thresholds (viewers' word for two levels with hard edges).
+    "toon": CharcoalSettings(operator="step", levels=3, paper_light=0.9, hatching=0.3, smudge=0.3, tone_jitter=0.2,
+                             softness=0.15),  # section 6
 }
 
 

@@ -47,19 +47,13 @@ def clamp01(g: Graph, value, name: str):
     return g.math("MAXIMUM", g.math("MINIMUM", value, 1.0, name=f"{name} Top"), 0.0, name=name)
 
 
-def tiled(g: Graph, node_name: str, label: str, offsets=((0.0, 0.0),)):
-    """An image tiled over the frame at its native pixels, once per offset (pixels): its grey
-    value there (a list of them when more than one offset is given)."""
+def tiled(g: Graph, node_name: str, label: str):
+    """An image tiled over the frame at its native pixels; returns its grey value."""
     image = g.add("CompositorNodeImage", node_name, label=label)
-    greys = []
-    for i, (dx, dy) in enumerate(offsets):
-        suffix = f" {i}" if i else ""
-        # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
-        tile = g.add("CompositorNodeTranslate", f"Tile {node_name}{suffix}", {"charcoal_wrap": True,
-                                                                            "charcoal_nearest": True},
-                     "Tile at native pixels", Image=image["Image"], X=float(dx), Y=float(dy))
-        greys.append(g.add("CompositorNodeRGBToBW", f"{node_name} Grey{suffix}", Image=tile["Image"])["Val"])
-    return greys[0] if len(greys) == 1 else greys
+    # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
+    tile = g.add("CompositorNodeTranslate", f"Tile {node_name}", {"charcoal_wrap": True, "charcoal_nearest": True},
+                 "Tile at native pixels", Image=image["Image"], X=0.0, Y=0.0)
+    return g.add("CompositorNodeRGBToBW", f"{node_name} Grey", Image=tile["Image"])["Val"]
 
 
 def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
@@ -112,9 +106,11 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
             "CompositorNodeTranslate", f"Edge Widen {i}", {}, "Widen", Image=weighted, X=float(dx), Y=float(dy))["Image"])
         edge = g.math("MAXIMUM", edge, g.math("ADD", on_frame, moved["Val"], name=f"Edge Widen {i} On Frame"),
                       name=f"Edge Widened {i}")
-    # The slow noise twice, far apart on its tile (two unrelated fields): where the hand pressed.
-    slow, other = (g.math("ADD", on_frame, grey, name=f"Wobble {i} On Frame")
-                   for i, grey in enumerate(tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)", ((0, 0), (173, 91)))))
+    # Where the hand pressed: the slow noise, and the noise folded about its middle (|2w - 1|,
+    # heavy where the noise is at either extreme), a second pattern from the same sample. (A
+    # second, shifted sample would differ on 4.2, whose frame-sized tile wraps at the frame.)
+    slow = g.math("ADD", on_frame, tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)"), name="Wobble On Frame")
+    other = g.math("ABSOLUTE", g.math("MULTIPLY_ADD", slow, 2.0, -1.0, name="Wobble Centred"), name="Wobble Folded")
     fades = {"pressed": g.math("MULTIPLY_ADD", other, 0.65, 0.35, name="Pressure"),
              "eased": g.math("SUBTRACT", 1.0, other, name="Eased"), "up": slow,
              "down": g.math("SUBTRACT", 1.0, slow, name="Fade Down")}
