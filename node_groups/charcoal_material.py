@@ -27,7 +27,7 @@ from .spec import GraphSpec, Ref
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
 CURVE_NODE = "Operator Curve"
 IMAGE_NODE = "Grain Texture"
-STROKE_IMAGE_NODES = ("Strokes Near", "Strokes Far")
+STROKE_IMAGE_NODES = ("Strokes Near", "Strokes Far", "Strokes Jitter")
 SUN_NODE = "Sun Direction"
 SUN_ENERGY_NODE = "Light Energies"
 # The overhead soft Sun of a ground's contact shadow, if the file has one (light shadow).
@@ -137,10 +137,13 @@ def _grain_position(g: Graph, space: str):
 
 
 def _jittered(g: Graph, shade, position):
-    """shade + (noise - 1/2) x jitter: a fine noise of a few pixels moves where each tone ends,
-    so a hard band edge (toon's step) comes out ragged, as strokes stopping by hand."""
-    noise = g.add("ShaderNodeTexNoise", "Jitter Noise", {"noise_dimensions": "3D"}, "Jitter noise",
-                  Vector=position, Scale=0.2, Detail=1.0)["Fac"]
+    """shade + (s - 1/2) x jitter, s the smeared strokes of the stroke texture at a quarter of
+    the grain's scale: where each tone ends moves by stroke-shaped amounts, so a hard band edge
+    (toon's step) comes out ragged, as strokes stopped by hand. One texture fetch (a procedural
+    noise here measured 20% of a render on a software GPU)."""
+    at = g.add("ShaderNodeVectorMath", "Jitter Position", {"operation": "SCALE"}, Vector=position, Scale=0.25)["Vector"]
+    noise = g.add("ShaderNodeTexImage", STROKE_IMAGE_NODES[2], {"interpolation": "Closest", "extension": "REPEAT"},
+                  "Jitter strokes", Vector=at)["Alpha"]
     wobble = g.math("MULTIPLY", g.math("SUBTRACT", noise, 0.5, name="Centred Jitter"), 0.0, name=JITTER_NODE,
                     label="Tone jitter")
     return g.math("ADD", shade, wobble, name="Jittered Shade")
@@ -194,7 +197,7 @@ def _strokes(g: Graph, space: str, enhance, position):
                     Scale=scale)["Vector"]
     far_at = g.add("ShaderNodeVectorMath", "Far Position", {"operation": "SCALE"}, Vector=near_at, Scale=0.5)["Vector"]
     near, far = (g.add("ShaderNodeTexImage", name, {"interpolation": "Closest", "extension": "REPEAT"}, name,
-                       Vector=at) for name, at in zip(STROKE_IMAGE_NODES, (near_at, far_at)))
+                       Vector=at) for name, at in zip(STROKE_IMAGE_NODES[:2], (near_at, far_at)))
     regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
                     Vector=position, Scale=1.0 / 110.0, Detail=0.0)
     return g.add("ShaderNodeGroup", STROKES_NODE, {"node_tree": Ref("node_group", STROKES)},

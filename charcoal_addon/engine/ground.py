@@ -30,6 +30,9 @@ GROUND_NAME = "Charcoal Ground"
 LIGHT_NAME = "Charcoal Shadow Light"
 TAG = "charcoal_ground"  # on every ID made here: the ground object, its mesh, its lamp
 SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any framing
+# The ground's operator: open ground (2/3 of the light or more) is bare paper; the cast or the
+# contact shadow alone (contact / (1 + contact) of the light: 1/2 at contact 1) a mid-dark 0.3;
+# both, where they meet, the darkest.
 GROUND_TONES = ((0.0, 0.05), (0.3, 0.05), (0.36, 0.3), (0.62, 0.3), (0.68, 1.0), (1.0, 1.0))
 GROUND_STROKE_ANGLE = 15.0  # degrees from the picture's horizontal
 CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
@@ -119,9 +122,7 @@ def _contact_light(scene, strength: float, sun) -> None:
 def _view_light(scene, towards_light_in_view):
     """A Sun parented to the camera whose light comes from `towards_light_in_view` (camera
     space of the shader: x right, y up, z away from the viewer)."""
-    camera = scene.camera
-    if camera is None:
-        raise CharcoalError("the ground's shadow with a key light or headlight needs a scene camera")
+    camera = scene.camera  # check() made sure there is one
     sun = _lamp(scene, LIGHT_NAME)
     sun.data.energy = 1.0
     sun.data.angle = 0.05  # a slightly soft edge, as a drawn shadow's
@@ -134,15 +135,16 @@ def _view_light(scene, towards_light_in_view):
     return sun
 
 
+def _scene_suns(scene) -> list:
+    return [o for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN" and not is_ground(o)]
+
+
 def shadow_light(scene, settings):
     """The Sun whose shadows the ground shows, for figures with these settings."""
     if settings.light == "sun":
         return bpy.data.objects[settings.sun]
     if settings.light == "scene":
-        suns = [o for o in scene.objects if o.type == "LIGHT" and o.data.type == "SUN" and not is_ground(o)]
-        if not suns:
-            raise CharcoalError("the ground's shadow with light 'scene' needs a Sun light in the scene")
-        return suns[0]
+        return _scene_suns(scene)[0]  # check() made sure there is one
     return _view_light(scene, (0.0, 0.0, -1.0) if settings.light == "headlight" else KEY_LIGHT_VIEW)
 
 
@@ -155,8 +157,7 @@ def check(scene, objects, settings) -> None:
             raise CharcoalError(f"an object named {name!r} is not Charcoal's: rename it first")
     if settings.light in ("key", "headlight") and scene.camera is None:
         raise CharcoalError("the ground's shadow with a key light or headlight needs a scene camera")
-    if settings.light == "scene" and not any(o.type == "LIGHT" and o.data.type == "SUN" and not is_ground(o)
-                                             for o in scene.objects):
+    if settings.light == "scene" and not _scene_suns(scene):
         raise CharcoalError("the ground's shadow with light 'scene' needs a Sun light in the scene")
 
 
@@ -169,14 +170,11 @@ def add(scene, objects, settings, contact: float):
     ground = _plane(scene, centre, radius, low)
     # An artist lays a cast shadow as one flat tone, hatched in one direction, flatter than the
     # figures' strokes (the receding plane), darker where the contact shadow joins it; not a
-    # rendered penumbra. So a curve of three flat tones with steep steps (GROUND_TONES: open
-    # ground, at least 2/3 of the light, is bare paper; the contact or the cast shadow alone,
-    # about half of it, a mid-dark 0.3; both, the darkest),
-    # their edges made ragged by the tone jitter; no cross-hatching, no per-object turn.
-    # The cast shadow alone keeps contact / (1 + contact) of the light: 1/2 at contact 1.
+    # rendered penumbra. So three flat tones with steep steps (GROUND_TONES), their edges made
+    # ragged by the tone jitter; no cross-hatching, no per-object turn.
     if settings.grain_mode == "strokes":
-        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=0.1, hatching=0.0, direction_variety=0.0,
-                                    stroke_angle=GROUND_STROKE_ANGLE)
+        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=0.1, hatching=0.0,
+                                    direction_variety=0.0, stroke_angle=GROUND_STROKE_ANGLE)
     return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
 
 
