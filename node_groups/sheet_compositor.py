@@ -13,7 +13,8 @@ With h uniform, mean(h^p) = 1 / (p + 1) = d: the deposit keeps the drawing's mea
 light passage (d small, p large) darkens only the peaks of the tooth and leaves its valleys
 white, and a dark one (p small) fills the valleys too. The same tooth runs through figure and
 background, so the strokes break on it. Chalk is laid the same way, on the peaks. The bump is
-the paper's section 4.4 relief, 1 - depth x (1 - relief)^2. strength 0 returns the frame as it
+the paper's section 4.4 relief, 1 - depth x (1 - relief)^2, faded where the charcoal fills the
+paper (times the lightness 1 - d_eff). strength 0 returns the frame as it
 came (a Mix at factor 0), bit for bit.
 """
 
@@ -163,8 +164,11 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     chalk_on = g.math("MULTIPLY", caught(g, chalk_wanted, height, CHALK_TOOTH, "Chalk"), CHALK_COVER, name="Chalk Laid")
 
     shadow = g.math("POWER", g.math("SUBTRACT", 1.0, relief_grey, name="Shadow"), 2.0, name="Compress Near White")
-    bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), name="Bump")
     lightness = g.math("SUBTRACT", 1.0, charcoal, name="Lightness")
+    # The relief shows where the paper is bare and fades where charcoal fills it (viewers saw "the
+    # paper texture pressed evenly through every dark area"): its depth times the lightness.
+    bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), lightness,
+                                          name="Relief Where Bare"), name="Bump")
     if edges:
         line = build_edges(g, height, tooth, on_frame)
         lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
