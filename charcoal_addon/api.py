@@ -151,8 +151,8 @@ def _objects(objects) -> list:
 
 
 def _take_off(obj) -> bool:
-    if obj.type != "MESH" or obj.library is not None or obj.data.library is not None:
-        return False
+    if obj.type != "MESH" or obj.library is not None or obj.data.library is not None or charcoal_ground.is_ground(obj):
+        return False  # not ours to restore (a ground goes with the scene's last figure)
     if not originals.restore(obj) and originals.uses_charcoal(obj):
         # Applied before originals were recorded (v0.1): nothing to go back to, so empty the slots.
         for slot in obj.material_slots:
@@ -191,7 +191,7 @@ def remove(objects=None, *, scene=None) -> int:
 
 def has_charcoal(obj) -> bool:
     """True for an object that shows a Charcoal material or keeps a record of its originals."""
-    return isinstance(obj, bpy.types.Object) and obj.type == "MESH" and (
+    return isinstance(obj, bpy.types.Object) and obj.type == "MESH" and not charcoal_ground.is_ground(obj) and (
         originals.uses_charcoal(obj) or originals.has_record(obj))
 
 
@@ -287,11 +287,8 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, **change
     if existing is not None and not charcoal_material.is_charcoal(existing):
         raise CharcoalError(f"a material named {charcoal_ground.GROUND_NAME!r} is not Charcoal's: rename it first")
     ground, settings = charcoal_ground.add(scene, figures, base, float(contact))
-    if settings.grain_space == "object":  # the ground's own view plane: strokes in the picture plane
-        bpy.context.view_layer.update()
-        plane, scale = camera.object_grain_plane(scene, ground)
-        settings = settings.updated(object_plane=plane, object_scale=scale,
-                                    zoom_reference=camera.pixels_per_unit(scene, ground.matrix_world.translation))
+    # The ground's own grain plane (strokes in the picture plane), as apply() lays a figure's.
+    settings = _resolve_grain_space(settings, [ground], {}, scene)
     mat = existing or bpy.data.materials.new(charcoal_ground.GROUND_NAME)
     charcoal_material.set_settings(mat, settings, scene)
     ground.data.materials.clear()

@@ -113,6 +113,9 @@ def test_the_ground_follows_the_key_light_and_comes_off_with_the_figures(bpy_mod
     view = scene.camera.matrix_world.to_3x3().inverted() @ towards
     assert view.x < -0.3 and view.y > 0.3 and view.z > 0.5
     assert bpy_module.data.objects[ground.CONTACT_LIGHT].data.energy < 0.2
+    ground_object = bpy_module.data.objects[ground.GROUND_NAME]
+    assert not api.has_charcoal(ground_object)  # not a figure: Remove Charcoal does not count it
+    assert api.remove([ground_object], scene=scene) == 0 and ground_object.data.materials[0] is not None
     assert api.remove([cube], scene=scene) == 1
     assert not any(ground.is_ground(o) for o in bpy_module.data.objects)
     assert ground.GROUND_NAME not in bpy_module.data.materials
