@@ -341,7 +341,7 @@ def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE
         raise CharcoalError(f"scene {scene.name!r} has no camera to render from")
     if engine not in ("EEVEE", "CYCLES"):
         raise CharcoalError(f"engine must be EEVEE or CYCLES, got {engine!r}")
-    path = Path(filepath).expanduser().resolve()
+    path = output.user_path(filepath).resolve()
     if path.suffix.lower() != ".png" or "#" in path.name:
         raise CharcoalError(f"render writes a .png without '#' in its name, got {path.name}")
     output.check_writable(path.parent, create=False)
@@ -382,7 +382,7 @@ def _render_still(scene, path: Path) -> None:
 def check_output(filepath, *, create=True) -> Path:
     """The resolved PNG path if a render can be written there (its folder made if `create`);
     CharcoalError else. For batch runs, before the first frame."""
-    path = Path(filepath).expanduser().resolve()
+    path = output.user_path(filepath).resolve()
     if path.suffix.lower() != ".png":
         raise CharcoalError(f"output must be a .png file, got {path.name}")
     output.check_writable(path.parent, create=create)

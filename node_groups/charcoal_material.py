@@ -21,7 +21,7 @@ from .charcoal_shader import ENHANCE, SMUDGE
 from .charcoal_strokes import STROKES
 from .graph import Graph
 from .settings import CharcoalSettings
-from .settings_table import ENHANCE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
+from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -149,15 +149,36 @@ def _jittered(g: Graph, shade, position):
     return g.math("ADD", shade, wobble, name="Jittered Shade")
 
 
-def _turned_per_object(g: Graph, position):
-    """The grain position turned about its origin by an angle of each object's own (Object
-    Info's random, times the variety): an artist hatches each thing in its own direction, not
-    the whole sheet along one diagonal. Constant over an object, so the strokes stay straight."""
+def _turned_per_object(g: Graph, position, form_normal):
+    """The grain position (and the normal in its plane) turned about its origin by an angle of
+    each object's own (Object Info's random, times the variety): an artist hatches each thing in
+    its own direction, not the whole sheet along one diagonal. Constant over an object, so the
+    strokes stay straight."""
     random = g.add("ShaderNodeObjectInfo", "Object Info")["Random"]
     angle = g.math("MULTIPLY", g.math("SUBTRACT", random, 0.5, name="Centred Random"), 0.0, name=VARIETY_NODE,
                    label="Direction variety (radians)")
-    return g.add("ShaderNodeVectorRotate", "Turn Per Object", {"rotation_type": "Z_AXIS", "invert": False},
-                 Vector=position, Angle=angle)["Vector"]
+    turned = g.add("ShaderNodeVectorRotate", "Turn Per Object", {"rotation_type": "Z_AXIS", "invert": False},
+                   Vector=position, Angle=angle)["Vector"]
+    if form_normal is None:
+        return turned, None
+    return turned, g.add("ShaderNodeVectorRotate", "Turn Form Per Object", {"rotation_type": "Z_AXIS", "invert": False},
+                         Vector=form_normal, Angle=angle)["Vector"]
+
+
+def _form_normal(g: Graph, space: str, normal):
+    """The shading normal in the grain's plane (its x, y tell which way the outline runs):
+    object grain, the object's normal through the grain plane's rotation and scale (so it stays
+    on the surface as the camera moves, like the strokes); screen grain, the view's normal;
+    UV grain has no plane (None)."""
+    if space == "uv":
+        return None
+    if space == "screen":
+        return g.add("ShaderNodeVectorTransform", "Form View Normal", {"vector_type": "NORMAL", "convert_from": "WORLD",
+                                                                        "convert_to": "CAMERA"}, Vector=normal)["Vector"]
+    local = g.add("ShaderNodeVectorTransform", "Form Object Normal", {"vector_type": "NORMAL", "convert_from": "WORLD",
+                                                                       "convert_to": "OBJECT"}, Vector=normal)["Vector"]
+    return g.add("ShaderNodeMapping", FORM_PLANE_NODE, {"vector_type": "NORMAL"}, "Form Plane (the grain plane)",
+                 Vector=local, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
 
 def _zoom_octave(g: Graph):
@@ -203,7 +224,8 @@ def _strokes(g: Graph, space: str, enhance, position):
     return g.add("ShaderNodeGroup", STROKES_NODE, {"node_tree": Ref("node_group", STROKES)},
                  Near=near["Color"], Far=far["Color"], **{
                      "Enhanced Shade": enhance["Enhanced Shade"], "Near Rubbed": near["Alpha"],
-                     "Far Rubbed": far["Alpha"], "Octave Blend": blend, "Region": regions["Color"]})
+                     "Far Rubbed": far["Alpha"], "Octave Blend": blend, "Region": regions["Color"],
+                     "Following Form": enhance["Following Form"]})
 
 
 def _aov(g: Graph, name: str, value) -> None:
@@ -234,9 +256,11 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     if mode == "strokes":
         shade = _jittered(g, shade, position)
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
-    enhance = g.add("ShaderNodeGroup", ENHANCE_NODE, {"node_tree": Ref("node_group", ENHANCE)},
-                    Shade=shade, **{"Curve Shade": curve["Value"],
-                                    "Grain Position": position if mode == "paper" else _turned_per_object(g, position)})
+    lookup = {"Shade": shade, "Curve Shade": curve["Value"], "Grain Position": position}
+    if mode == "strokes":
+        turned, form = _turned_per_object(g, position, _form_normal(g, space, normal))
+        lookup.update({"Grain Position": turned, **({"Form Normal": form} if form is not None else {})})
+    enhance = g.add("ShaderNodeGroup", ENHANCE_NODE, {"node_tree": Ref("node_group", ENHANCE)}, **lookup)
     if mode == "paper":
         # Closest: the CET is already blurred at texel scale and drawn at about a texel per pixel,
         # so bilinear adds little, while EEVEE's mipmapped Linear sampling measured 4-15x slower

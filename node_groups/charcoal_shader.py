@@ -23,13 +23,45 @@ SMUDGE = "Charcoal Smudge"
 # Bump when a group's nodes, links or interface change: saved files with an older group get it
 # rebuilt. 2: the inputs' ranges come from the settings table (Stroke Angle got its range).
 # 3: Stroke Position output (strokes grain mode), Rubbed Grain and Smudge Shade inputs.
-ENHANCE_VERSION = 3
+# 4: Form Normal and Follow Form (hatching that turns with the form).
+ENHANCE_VERSION = 4
 SMUDGE_VERSION = 3
 
 
 def _socket(name: str) -> dict:
     """default/min/max of a group input that a setting drives (from its row)."""
     return socket_options(MATERIAL, name)
+
+
+FORM_STEP = 0.5235988  # 30 degrees: the hatching turns towards the form in whole steps
+
+
+def _form_angle(g: Graph, angle):
+    """The stroke angle turned, in steps, towards the outline's direction where the surface
+    turns away from the view: an artist's hatching that wraps round a form instead of one
+    diagonal across it. "Form Normal" is the shading normal in the grain plane (x, y); where it
+    faces the view (short x, y) the strokes keep the drawing's angle. Whole steps, not a smooth
+    turn: the grain position is turned about the plane's origin, so a smoothly varying angle
+    would shear the strokes; within a step they stay straight, and a step's border is where
+    one patch of hatching meets the next. Unlinked (the paper's lookup), the angle is unchanged.
+    Returns the angle and how far it follows the form (0..1, for the strokes' regions)."""
+    form = g.add("ShaderNodeSeparateXYZ", "Form Normal", Vector=g.input(
+        "Form Normal", "VECTOR", default=(0.0, 0.0, 0.0), description="Shading normal in the grain plane"))
+    follow = g.input("Follow Form", description="0 one angle, 1 strokes along the outline", **_socket("Follow Form"))
+    # (x + 1e-6: atan2(0, 0) is undefined in GLSL, and a normal facing the view straight on has it.)
+    away = g.math("ADD", form["X"], 1e-6, name="Normal X Off Zero")
+    outline = g.math("ADD", g.math("ARCTAN2", form["Y"], away, name="Normal Angle"), 1.5707963, name="Outline Angle")
+    # The turn from the drawing's angle to the outline's, as lines: within +-90 degrees.
+    turn = g.math("WRAP", g.math("SUBTRACT", outline, angle, name="Turn To Outline"), 1.5707963, -1.5707963,
+                  name="Shortest Turn")
+    sideways = g.math("SQRT", g.math("MULTIPLY_ADD", form["X"], form["X"],
+                      g.math("MULTIPLY", form["Y"], form["Y"], name="Normal Y Squared"), name="Normal XY Squared"),
+                      name="Sideways")
+    turning = g.clamp(g.math("MULTIPLY_ADD", sideways, 2.5, -0.6, name="Turning Away"), name="Turning")
+    wanted = g.math("MULTIPLY", g.math("MULTIPLY", turn, turning, name="Turn Where Turning"), follow, name="Wanted Turn")
+    steps = g.math("ROUND", g.math("DIVIDE", wanted, FORM_STEP, name="Turn Steps"), name="Whole Steps")
+    following = g.math("MULTIPLY", turning, follow, name="Following Form")
+    return g.math("MULTIPLY_ADD", steps, FORM_STEP, angle, name="Form Angle"), following
 
 
 def enhance_spec():
@@ -53,7 +85,8 @@ def enhance_spec():
     # Grain coordinates: rotate the grain position by the stroke angle; u runs along it.
     position = g.add("ShaderNodeSeparateXYZ", "Grain Position", Vector=g.input(
         "Grain Position", "VECTOR", default=(0.0, 0.0, 0.0), description="Grain-space position in pixels"))
-    angle = g.input("Stroke Angle", description="Direction of u, radians", **_socket("Stroke Angle"))
+    angle, following = _form_angle(g, g.input("Stroke Angle", description="Direction of u, radians",
+                                              **_socket("Stroke Angle")))
     cos_a, sin_a = g.math("COSINE", angle, name="Cos Angle"), g.math("SINE", angle, name="Sin Angle")
     x, y = position["X"], position["Y"]
     along = g.math("MULTIPLY_ADD", y, sin_a, g.math("MULTIPLY", x, cos_a, name="X Cos"), name="Along Stroke")
@@ -90,6 +123,7 @@ def enhance_spec():
     g.output("Enhanced Shade", enhanced)
     g.output("Lookup", lookup["Vector"], type="VECTOR")
     g.output("Stroke Position", stroke_position["Vector"], type="VECTOR")
+    g.output("Following Form", following)
     return g.spec()
 
 

@@ -23,7 +23,7 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 3  # 2: chalk laid in strokes; 3: softer chalk, sharper regions
+STROKES_VERSION = 4  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes, Following Form
 
 
 def _unit(g: Graph, operation: str, a, b, c=None, name: str = "", label: str = ""):
@@ -52,6 +52,8 @@ def strokes_spec():
     far_rubbed = g.input("Far Rubbed", default=0.0, min=0.0, max=1.0)
     blend = g.input("Octave Blend", default=0.0, min=0.0, max=1.0, description="0 near, 1 far")
     region = g.input("Region", "COLOR", default=(0.5, 0.5, 0.5, 1.0), description="Low-frequency noise per region")
+    following = g.input("Following Form", default=0.0, min=0.0, max=1.0,
+                        description="Where the hatching runs along the outline (from Charcoal Enhance)")
     paper_light = g.input("Paper Light", **socket_options(MATERIAL, "Paper Light"),
                           description="Enhanced shade above which the paper is left bare")
     darkest = g.input("Darkest", **socket_options(MATERIAL, "Darkest"), description="Tone of the heaviest charcoal")
@@ -69,7 +71,9 @@ def strokes_spec():
     tone = _unit(g, "DIVIDE", enhanced, paper_light, name="Tone", label="Tone (1 = bare paper)")
     sharp = g.math("DIVIDE", 1.0, softness, name="Sharpness")
     # Region masks: the noise is near 0.5 on average; a steep ramp makes patches, not a blend.
-    direction = _unit(g, "MULTIPLY_ADD", regions["Red"], 12.0, -5.5, name="Direction Region")
+    # Where the hatching follows the form, the main field is the one that runs along the outline.
+    direction = g.math("MULTIPLY", _unit(g, "MULTIPLY_ADD", regions["Red"], 12.0, -5.5, name="Direction Region"),
+                       g.math("SUBTRACT", 1.0, following, name="Free Of Form"), name="Direction Where Free")
     broad_region = _unit(g, "MULTIPLY_ADD", regions["Green"], 5.0, -2.3, name="Broad Region")
     main = g.mix(direction, fields["Red"], fields["Green"], name="Main Field")
     other = g.mix(direction, fields["Green"], fields["Red"], name="Other Field")
@@ -114,10 +118,11 @@ def strokes_spec():
     # White chalk (on toned paper) where the shade is above the paper light: 0 at it, 1 at full light.
     light = _unit(g, "DIVIDE", g.math("SUBTRACT", enhanced, paper_light, name="Above Paper Light"),
                   g.math("SUBTRACT", 1.0001, paper_light, name="Light Range"), name="Chalk Light")
-    # Laid in strokes like the charcoal (the other direction's field, nested the same way): the
-    # lighter the passage, the more chalk strokes, all of them at full light.
-    chalk = _mark(g, other, g.math("SUBTRACT", 1.0, light, name="Chalk Tone"),
-                  g.math("MULTIPLY", sharp, 0.4, name="Chalk Sharpness"), "Chalk")
+    # Laid with the side of the stick (the broad field, nested the same way) and soft edged:
+    # the lighter the passage, the more chalk strokes. Viewers took chalk laid in the fine
+    # field for "posterized specular highlights": islands with the highlight's exact edge.
+    chalk = _mark(g, fields["Blue"], g.math("SUBTRACT", 1.0, light, name="Chalk Tone"),
+                  g.math("MULTIPLY", sharp, 0.25, name="Chalk Sharpness"), "Chalk")
 
     g.output("Strokes", strokes)
     g.output("Rubbed", rubbed_value)

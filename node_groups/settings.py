@@ -12,7 +12,7 @@ from __future__ import annotations
 from dataclasses import asdict, fields, replace
 
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
-from .settings_table import ENHANCE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
+from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
@@ -118,6 +118,8 @@ class CharcoalSettings:
             values[(MAPPING_NODE, "Scale")] = self.object_scale
             if self.grain_mode == "strokes":
                 values[(ZOOM_NODE, "Value")] = self.zoom_reference
+                values[(FORM_PLANE_NODE, "Rotation")] = self.object_plane
+                values[(FORM_PLANE_NODE, "Scale")] = self.object_scale
         elif self.grain_space == "uv":
             values[(MAPPING_NODE, "Scale")] = (self.uv_scale, self.uv_scale, 1.0)
         return values
@@ -142,4 +144,8 @@ PRESETS = {
 
 
 # The sheet a style is drawn on, where it needs its own (paper settings changes).
-STYLE_PAPER = {"chalk": {"colour": "blue_grey"}}
+# Smudged and toon ask less of the tooth: their mid greys, fully caught by a fine tooth, read
+# as "a stippled print" (viewers, round 8); rubbed charcoal fills the tooth's valleys.
+# Every style names its tooth (None: the paper type's), so choosing one after another puts it back.
+STYLE_PAPER = {"light_sketch": {"tooth": None}, "lightly_shaded": {"tooth": None},
+               "chalk": {"colour": "blue_grey", "tooth": None}, "smudged": {"tooth": 0.3}, "toon": {"tooth": 0.3}}

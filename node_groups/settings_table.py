@@ -32,6 +32,7 @@ REFLECTED_NODE = "Reflected Light"
 ZOOM_NODE = "Zoom Octave"
 VARIETY_NODE = "Direction Variety"
 JITTER_NODE = "Tone Jitter"
+FORM_PLANE_NODE = "Form Plane"  # the shading normal carried into the object grain plane
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
@@ -164,7 +165,7 @@ MATERIAL = (
             section="Strokes", label="Stroke Density"),
     Setting("mark_length", "float", 18.0, hard=(2.0, 128.0), soft=(4.0, 64.0), unit="texels", flag="--mark-length",
             help="strokes: mean stroke length", section="Strokes", label="Mark Length"),
-    Setting("mark_width", "float", 2.6, hard=(0.5, 32.0), soft=(0.5, 8.0), unit="texels", flag="--mark-width",
+    Setting("mark_width", "float", 3.0, hard=(0.5, 32.0), soft=(0.5, 8.0), unit="texels", flag="--mark-width",
             help="strokes: mean stroke width", section="Strokes", label="Mark Width"),
     Setting("paper_light", "float", 0.7, hard=(0.05, 1.0), animates=True, node=STROKES_NODE, socket="Paper Light",
             flag="--paper-light", help="strokes: enhanced shade above which the paper is left bare",
@@ -176,6 +177,9 @@ MATERIAL = (
             socket="Value_001", expression=DEGREES, flag="--direction-variety",
             help="strokes: how far the hatching direction turns from one object to the next", section="Strokes",
             label="Direction Variety"),
+    Setting("follow_form", "float", 0.8, hard=(0.0, 1.0), animates=True, node=ENHANCE_NODE, socket="Follow Form",
+            flag="--follow-form", help="strokes: how far the hatching turns, in steps, to run along the form's "
+            "outline where it turns away (0: one angle per object)", section="Strokes", label="Follow Form"),
     Setting("tone_jitter", "float", 0.0, hard=(0.0, 0.5), animates=True, node=JITTER_NODE, socket="Value_001",
             flag="--tone-jitter", help="strokes: how far the hand wavers where a tone ends (ragged edges of toon bands)",
             section="Strokes", label="Tone Jitter"),
@@ -203,7 +207,7 @@ MATERIAL = (
             help="where the grain sticks: object (on the surface), uv, screen", section="Grain", label="Grain Space"),
     Setting("uv_map", "name", "", help="UV map of the uv grain space (empty: the active one)",
             section="Grain", label="UV Map"),
-    Setting("grain_scale", "float", 1.4, hard=(0.05, 64.0), soft=(0.5, 8.0), unit="px/texel", animates=True,
+    Setting("grain_scale", "float", 1.8, hard=(0.05, 64.0), soft=(0.5, 8.0), unit="px/texel", animates=True,
             node=ENHANCE_NODE, socket="Grain Scale", flag="--grain-scale", help="pixels per CET texel",
             section="Grain", label="Grain Scale"),
     Setting("stroke_angle", "float", 45.0, hard=(-360.0, 360.0), unit="degrees", animates=True, node=ENHANCE_NODE,

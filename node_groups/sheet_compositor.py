@@ -26,7 +26,10 @@ TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
 LOST = 0.12  # the weight of a contour on the lightest side: faint, not gone
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
-CHALK_TOOTH, CHALK_COVER = 0.9, 0.65  # chalk: how much the tooth catches, how opaque it is at most
+# Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
+# (below 1, so even the fullest chalk breaks on the tooth: viewers took solid chalk for
+# "posterized specular highlights").
+CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 1.0, 0.8, 0.55
 # How much of a line the tooth breaks: at 0.8 viewers saw "a chain of even dots"; the pressure
 # along the line now breaks it, the tooth only roughens it.
 LINE_TOOTH = 0.45
@@ -158,7 +161,8 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     display = linear_to_srgb(g, clamp01(g, luminance, "Clamp Luminance"), "Frame")
     darkness = g.math("SUBTRACT", 1.0, display, name="Darkness")
     charcoal = caught(g, darkness, height, tooth, "Charcoal")
-    chalk_wanted = g.math("MULTIPLY", clamp01(g, chalk, "Clamp Chalk"), chalk_amount, name="Chalk Wanted")
+    chalk_wanted = g.math("MINIMUM", g.math("MULTIPLY", clamp01(g, chalk, "Clamp Chalk"), chalk_amount,
+                                            name="Chalk Asked"), CHALK_MOST, name="Chalk Wanted")
     # Chalk is drier than charcoal: it sits on the peaks (a larger tooth share) and never covers
     # the paper completely, so the paper's colour shows through it.
     chalk_on = g.math("MULTIPLY", caught(g, chalk_wanted, height, CHALK_TOOTH, "Chalk"), CHALK_COVER, name="Chalk Laid")

@@ -22,7 +22,7 @@ def render_flags() -> list:
 
 TOKENS = st.sampled_from(render_flags()) | st.sampled_from(
     ["nan", "inf", "-inf", "1e999", "-1", "0", "1", "3", "2.5", "16x16", "0x0", "1x2x3", "9-2", "1-", "-3", "1-3",
-     "x.png", "/proc/x.png", "out/x.jpg", "sub/y_####.png", "smudged", "sun", "uv", "", " ", "\n", "é", "--"]) \
+     "x.png", "~0", "~no_such_user/x.png", "/proc/x.png", "out/x.jpg", "sub/y_####.png", "smudged", "sun", "uv", "", " ", "\n", "é", "--"]) \
     | st.text(max_size=10)
 
 
@@ -36,6 +36,15 @@ def test_render_command_lines(monkeypatch, tmp_path, capsys, tokens):
     assert code in (0, 2), err
     assert len(err.splitlines()) <= 1 and "Traceback" not in err, err
     assert (code == 0) == (err == ""), err
+
+
+@pytest.mark.parametrize("args", [["~no_such_user/cow.obj"], ["-o", "~no_such_user/x.png"], ["--blend", "~0"]])
+def test_a_home_folder_of_no_user_is_refused_in_one_line(monkeypatch, tmp_path, capsys, args):
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setattr(render_job, "run_render_job", lambda job: api.check_output(job.output))
+    code = cli.main(["render", *args])
+    err = capsys.readouterr().err.strip()
+    assert code == 2 and len(err.splitlines()) == 1 and "no such user" in err, err
 
 
 @FUZZ

@@ -157,3 +157,56 @@ def test_strokes_keep_their_width_on_screen_when_the_camera_zooms(bpy_module, tm
     assert 1 / 1.5 <= ratio <= 1.5, ratio
     # ... and the strokes are on the surface: without the octave blend they would double.
     assert _mark_width(far) >= 1.5
+
+
+def _stroke_direction(patch: np.ndarray) -> float:
+    """The marks' direction in a patch, degrees in [0, 180) from the image's x axis (up is
+    positive): across the dominant gradient of the structure tensor."""
+    gy, gx = np.gradient(patch)
+    gy = -gy  # image rows run down; angles are measured with y up
+    theta = 0.5 * math.degrees(math.atan2(2 * (gx * gy).sum(), (gx * gx - gy * gy).sum()))
+    return (theta + 90.0) % 180.0
+
+
+def _turn(a: float, b: float) -> float:
+    """The angle between two line directions, degrees in [0, 90]."""
+    d = abs(a - b) % 180.0
+    return min(d, 180.0 - d)
+
+
+def test_hatching_turns_with_the_form_near_the_outline(bpy_module, tmp_path):
+    """Follow form: near a ball's outline the strokes run along it (upright at the left and right
+    rims, level at the top and bottom), while the middle, facing the view, keeps the drawing's
+    angle; with follow_form 0 the whole ball has one direction."""
+    from charcoal.charcoal_addon import api
+
+    size = 192
+    scene, obj = sphere_scene(size=size, segments=128, rings=64)
+    # A flat mid tone everywhere (the curve operator), so only the direction differs.
+    common = dict(light="headlight", operator="curve", curve=((0.0, 0.5), (1.0, 0.5)), paper_light=1.0, hatching=0.0,
+                  direction_variety=0.0, stage="grain")
+    disc = size / 2.4  # the ball's radius in pixels (ortho scale 2.4, radius 1)
+    c, r = size / 2, int(size * 0.06)
+    rims = {"left": (c, c - 0.85 * disc), "right": (c, c + 0.85 * disc), "top": (c - 0.85 * disc, c),
+            "bottom": (c + 0.85 * disc, c), "middle": (c, c)}
+
+    def directions(image):
+        return {k: _stroke_direction(image[int(y) - r:int(y) + r, int(x) - r:int(x) + r]) for k, (y, x) in rims.items()}
+
+    mat = api.apply([obj], follow_form=1.0, **common)
+    following = render(tmp_path, "follow", scene)
+    api.configure(mat, follow_form=0.0)
+    straight = render(tmp_path, "straight", scene)
+    turned, one = directions(following), directions(straight)
+    for side in ("left", "right"):
+        assert _turn(turned[side], 90.0) <= 25.0, turned
+    for side in ("top", "bottom"):
+        assert _turn(turned[side], 0.0) <= 25.0, turned
+    assert _turn(one["left"], one["top"]) <= 15.0, one  # one direction without it
+    changed = np.abs(following - straight) > 2 / 255
+
+    def share(y, x):
+        return changed[int(y) - r:int(y) + r, int(x) - r:int(x) + r].mean()
+    # Facing the view: untouched (but for a texel or two the shader compiler rounds otherwise).
+    assert share(*rims["middle"]) <= 0.02
+    assert min(share(*rims[side]) for side in ("left", "right", "top", "bottom")) >= 0.3

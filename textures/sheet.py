@@ -36,7 +36,7 @@ class PaperType:
     """What makes one drawing paper: its tooth size, roughness and default settings."""
 
     coarseness: float  # feature size of the fine tooth, pixels (Gaussian sigma)
-    coarse_octave: float  # weight of a second octave at 2.5 x the feature size (charcoal paper)
+    coarse_octave: float  # weight of a second octave at 3.5 x the feature size (charcoal paper)
     laid_lines: float  # amplitude of parallel lines (Ingres-type laid paper), in noise sigmas
     laid_period: float  # pixels between two laid lines
     depth: float  # default relief depth of the bump multiply
@@ -44,10 +44,10 @@ class PaperType:
 
 
 PAPER_TYPES = {
-    "smooth": PaperType(0.7, 0.0, 0.0, 0.0, depth=0.03, tooth=0.25),  # bristol
-    "medium": PaperType(1.0, 0.0, 0.0, 0.0, depth=0.05, tooth=0.4),  # ordinary drawing paper
-    "rough": PaperType(1.1, 0.6, 0.0, 0.0, depth=0.08, tooth=0.65),  # charcoal paper
-    "laid": PaperType(1.0, 0.0, 0.9, 5.0, depth=0.05, tooth=0.45),  # Ingres-type laid paper
+    "smooth": PaperType(0.5, 0.0, 0.0, 0.0, depth=0.03, tooth=0.25),  # bristol
+    "medium": PaperType(0.6, 0.0, 0.0, 0.0, depth=0.05, tooth=0.4),  # ordinary drawing paper
+    "rough": PaperType(0.7, 0.6, 0.0, 0.0, depth=0.08, tooth=0.65),  # charcoal paper
+    "laid": PaperType(0.6, 0.0, 0.9, 5.0, depth=0.05, tooth=0.45),  # Ingres-type laid paper
 }
 
 # Display (sRGB) colours of the sheet: off-white, warm cream, and two toned papers for chalk.
@@ -77,7 +77,7 @@ def _check(width, height, kind, coarseness, seed) -> tuple:
     width, height = validate.size("width", width), validate.size("height", height)
     spec = paper_type(kind)
     coarseness = spec.coarseness if coarseness is None else coarseness
-    # The coarse octave is 2.5 x wider: it must still fit the tile several times.
+    # The coarse octave is 3.5 x wider: it must still fit the tile several times.
     coarseness = validate.number("coarseness", coarseness, 0.5, min(width, height) / 20.0)
     return width, height, spec, coarseness, validate.seed(seed)
 
@@ -90,7 +90,7 @@ def sheet_height(width: int, height: int, kind: str = "medium", coarseness=None,
     width, height, spec, coarseness, seed = _check(width, height, kind, coarseness, seed)
     field = paper_height(width, height, coarseness, seed)
     if spec.coarse_octave:
-        field = field + spec.coarse_octave * paper_height(width, height, 2.5 * coarseness, seed + 7919)
+        field = field + spec.coarse_octave * paper_height(width, height, 3.5 * coarseness, seed + 7919)
     if spec.laid_lines:
         # Parallel lines along u; a whole number of periods per tile keeps it seamless, and a
         # slow wobble keeps them from looking ruled.

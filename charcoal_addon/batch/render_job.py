@@ -20,7 +20,7 @@ from ...node_groups import PRESETS, CharcoalSettings
 from ...node_groups import STYLE_PAPER
 from ...node_groups.paper_compositor import PaperSettings
 from .. import api
-from ..engine import compat, paper
+from ..engine import compat, output, paper
 from ..engine.messages import CharcoalError
 from . import scene_setup
 from .options import paper_changes, setting_changes
@@ -92,7 +92,7 @@ class RenderJob:
         if len(sources) > 1:
             raise CharcoalError("give one of a mesh file, --blend FILE or --current-file")
         for path in (self.mesh, self.blend):
-            if path is not None and not Path(path).expanduser().is_file():
+            if path is not None and not output.user_path(path).is_file():
                 raise CharcoalError(f"file not found: {path}")
         if self.blend is not None and Path(self.blend).suffix.lower() != ".blend":
             raise CharcoalError(f"--blend needs a .blend file, got {Path(self.blend).name}")
@@ -133,7 +133,7 @@ class RenderJob:
 def _scene_and_objects(job: RenderJob):
     if job.blend is not None or job.current_file:
         if job.blend is not None:
-            bpy.ops.wm.open_mainfile(filepath=str(Path(job.blend).expanduser().resolve()))
+            bpy.ops.wm.open_mainfile(filepath=str(output.user_path(job.blend).resolve()))
         scene = bpy.context.scene
         if job.collection is not None:
             collection = bpy.data.collections.get(job.collection)

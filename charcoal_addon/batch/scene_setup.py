@@ -3,12 +3,11 @@
 from __future__ import annotations
 
 import math
-from pathlib import Path
 
 import bpy
 from mathutils import Vector
 
-from ..engine import compat
+from ..engine import compat, output
 from ..engine.messages import CharcoalError, info
 
 IMPORTERS = {
@@ -96,7 +95,7 @@ def add_sun(scene, name="Charcoal Sun", rotation=DRAWING_LIGHT):
 
 def import_mesh(path: str) -> list:
     """Import a mesh file with Blender's own importer; return the new mesh objects."""
-    file = Path(path).expanduser()
+    file = output.user_path(path)
     if not file.is_file():
         raise CharcoalError(f"mesh file not found: {path}")
     importer = IMPORTERS.get(file.suffix.lower())

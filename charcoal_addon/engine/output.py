@@ -12,6 +12,16 @@ import numpy as np
 from .messages import CharcoalError
 
 
+def user_path(text) -> Path:
+    """`text` as a path with ~ expanded; CharcoalError (not RuntimeError) for ~user of no user."""
+    try:
+        return Path(text).expanduser()
+    except (RuntimeError, KeyError):
+        raise CharcoalError(f"cannot expand the home folder in {str(text)!r}: no such user") from None
+    except TypeError:
+        raise CharcoalError(f"a path must be text, got {text!r}") from None
+
+
 def check_writable(folder: Path, create: bool) -> None:
     """Fail unless a file can be made in `folder` (made first if `create`): probed by writing
     one, since permissions alone do not tell (root, /proc, read-only mounts)."""

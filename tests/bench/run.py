@@ -83,6 +83,9 @@ def bench_textures() -> list[dict]:
     return rows
 
 
+ROUNDS = 3  # material rows: charcoal and the Diffuse baseline measured alternately this often
+
+
 def _render_seconds(bpy, repeat=2) -> float:
     times = []
     for _ in range(repeat):
@@ -164,10 +167,14 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
             start = time.perf_counter()
             bpy.ops.render.render(write_still=False)
             first = time.perf_counter() - start
-            steady = _render_seconds(bpy)
-            use(diffuse)  # the baseline again, interleaved, so drift hits both
-            base = min(diffuse_steady, _render_seconds(bpy))
-            use(charcoal)
+            # Alternating rounds, the fastest of each: this machine's render times drift by
+            # +-20% at 69k triangles between runs, and drift hits both sides alike.
+            steady, base = _render_seconds(bpy), diffuse_steady
+            for _ in range(ROUNDS - 1):
+                use(diffuse)
+                base = min(base, _render_seconds(bpy))
+                use(charcoal)
+                steady = min(steady, _render_seconds(bpy))
             aim = "<= 1.15" if light == "scene" else "<= 1.1"
             rows.append({"name": f"{mesh} {triangles // 1000}k tris, {mode} {light}", "seconds": steady,
                          "baseline": "Diffuse BSDF", "baseline_seconds": base, "ratio": steady / base, "aim": aim})
