@@ -25,6 +25,7 @@ from .graph import Graph
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
 LOST = 0.12  # the weight of a contour on the lightest side: faint, not gone
+LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretches
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
 # (below 1, so even the fullest chalk breaks on the tooth: viewers took solid chalk for
@@ -51,13 +52,21 @@ def clamp01(g: Graph, value, name: str):
     return g.math("MAXIMUM", g.math("MINIMUM", value, 1.0, name=f"{name} Top"), 0.0, name=name)
 
 
-def tiled(g: Graph, node_name: str, label: str):
-    """An image tiled over the frame at its native pixels; returns its grey value."""
+def _tile(g: Graph, node_name: str, label: str):
     image = g.add("CompositorNodeImage", node_name, label=label)
     # "wrap" and "nearest" are set per Blender version by the builder (compat.NODE_OPTIONS).
-    tile = g.add("CompositorNodeTranslate", f"Tile {node_name}", {"charcoal_wrap": True, "charcoal_nearest": True},
-                 "Tile at native pixels", Image=image["Image"], X=0.0, Y=0.0)
-    return g.add("CompositorNodeRGBToBW", f"{node_name} Grey", Image=tile["Image"])["Val"]
+    return g.add("CompositorNodeTranslate", f"Tile {node_name}", {"charcoal_wrap": True, "charcoal_nearest": True},
+                 "Tile at native pixels", Image=image["Image"], X=0.0, Y=0.0)["Image"]
+
+
+def tiled(g: Graph, node_name: str, label: str):
+    """An image tiled over the frame at its native pixels; returns its grey value."""
+    return g.add("CompositorNodeRGBToBW", f"{node_name} Grey", Image=_tile(g, node_name, label))["Val"]
+
+
+def tiled_channels(g: Graph, node_name: str, label: str):
+    """An image of independent channels tiled like `tiled`; returns its Separate Color node."""
+    return g.add("CompositorNodeSeparateColor", f"{node_name} Channels", Image=_tile(g, node_name, label))
 
 
 def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
@@ -103,17 +112,25 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
                    name="Edge Weight")
     # Weighted where the figure is, then widened a pixel each way, so the line straddles the
     # silhouette (the filters mark only the figure's side), before the passes move it about.
-    weighted = g.math("MULTIPLY", sharp, found, name="Weighted Edge")
+    # The slow noises: where the hand pressed (R, ~8 px) and, along stretches (G, ~40 px), where
+    # the line is lost altogether (viewers: "a perfect closed contour of even thickness").
+    wobble = tiled_channels(g, WOBBLE_IMAGE_NODE, "Slow noises (tile)")
+    stretch = g.math("ADD", on_frame, wobble["Green"], name="Stretch On Frame")
+    kept = clamp01(g, g.math("MULTIPLY_ADD", stretch, 4.0, -4.0 * LOST_STRETCH, name="Stretch Kept"), "Line Kept")
+    weighted = g.math("MULTIPLY", g.math("MULTIPLY", sharp, found, name="Found Edge"), kept, name="Weighted Edge")
+    # Widened where the stretch noise is high (up to a pixel each way): 1 to 3 pixels wide.
+    breadth = clamp01(g, g.math("MULTIPLY_ADD", stretch, 2.0, -0.3, name="Breadth Gain"), "Line Breadth")
     edge = weighted
     for i, (dx, dy) in enumerate(((1, 0), (-1, 0), (0, 1), (0, -1))):
         moved = g.add("CompositorNodeRGBToBW", f"Edge Widen {i} Grey", Image=g.add(
             "CompositorNodeTranslate", f"Edge Widen {i}", {}, "Widen", Image=weighted, X=float(dx), Y=float(dy))["Image"])
-        edge = g.math("MAXIMUM", edge, g.math("ADD", on_frame, moved["Val"], name=f"Edge Widen {i} On Frame"),
-                      name=f"Edge Widened {i}")
+        widened = g.math("MULTIPLY", breadth, g.math("ADD", on_frame, moved["Val"], name=f"Edge Widen {i} On Frame"),
+                         name=f"Edge Widen {i} Breadth")
+        edge = g.math("MAXIMUM", edge, widened, name=f"Edge Widened {i}")
     # Where the hand pressed: the slow noise, and the noise folded about its middle (|2w - 1|,
     # heavy where the noise is at either extreme), a second pattern from the same sample. (A
     # second, shifted sample would differ on 4.2, whose frame-sized tile wraps at the frame.)
-    slow = g.math("ADD", on_frame, tiled(g, WOBBLE_IMAGE_NODE, "Slow noise (tile)"), name="Wobble On Frame")
+    slow = g.math("ADD", on_frame, wobble["Red"], name="Wobble On Frame")
     other = g.math("ABSOLUTE", g.math("MULTIPLY_ADD", slow, 2.0, -1.0, name="Wobble Centred"), name="Wobble Folded")
     fades = {"pressed": g.math("MULTIPLY_ADD", other, 0.65, 0.35, name="Pressure"),
              "eased": g.math("SUBTRACT", 1.0, other, name="Eased"), "up": slow,

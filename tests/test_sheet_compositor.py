@@ -202,3 +202,41 @@ def test_a_frame_larger_than_the_tile_is_not_cropped_or_repeated(bpy_module, tmp
     assert dark_plain[:, 128:].sum() > 100 and dark_plain[:, :128].sum() == 0  # (headlight: a dark rim)
     assert dark_papered[:, 128:].sum() > 0.5 * dark_plain[:, 128:].sum()  # the figure is still there
     assert dark_papered[:, :120].sum() < 5  # and nowhere else: no repeated copy
+
+
+def test_the_shadow_sides_contour_is_lost_in_stretches(bpy_module, tmp_path):
+    """Not a closed outline of one weight: along the shadow side the line is drawn over most of
+    its length and left out over stretches (viewers: "a perfect closed contour"). Nine balls,
+    so the outline crosses many stretches of the slow noise."""
+    from charcoal.charcoal_addon import api
+
+    size, ortho, step = 384, 9.0, 3.0  # balls of radius 1, 3 units apart: ~43 px radius
+    scene, sphere = sphere_scene(size, ortho, segments=64, rings=32)
+    centres = [(dx * step, dy * step) for dy in (-1, 0, 1) for dx in (-1, 0, 1)]
+    balls = [sphere]
+    for _ in centres[1:]:
+        ball = sphere.copy()
+        scene.collection.objects.link(ball)
+        balls.append(ball)
+    for ball, (cx, cy) in zip(balls, centres):
+        ball.location = (cx, cy, 0.0)
+    bpy_module.ops.object.light_add(type="SUN")
+    sun = bpy_module.context.active_object
+    sun.rotation_euler = sun_rotation_towards((-1.0, 0.0, 0.35))
+    bpy_module.context.view_layer.update()
+    api.apply(balls, preset="lightly_shaded", light="sun", sun=sun.name)
+    api.add_paper(scene, edges=False)
+    without = render(tmp_path, "no_edges", scene)
+    api.add_paper(scene, edges=True)
+    line = without - render(tmp_path, "edges", scene)
+    c = (np.arange(size) + 0.5 - size / 2) * ortho / size
+    x, y = np.meshgrid(c, -c)
+    arcs = []
+    for cx, cy in centres:
+        r, angle = np.hypot(x - cx, y - cy), np.degrees(np.arctan2(y - cy, x - cx))
+        ring = (r > 1.0 + 0.5 * ortho / size) & (r < 1.0 + 3 * ortho / size)
+        # The shadow side (-60 .. 60 degrees about +x) in 6-degree arcs of the outline (~4 px).
+        arcs += [line[ring & (angle >= a) & (angle < a + 6)].mean() for a in range(-60, 60, 6)]
+    arcs = np.array(arcs)
+    assert (arcs > 0.1).mean() >= 0.5, arcs.round(2)  # found over most of it
+    assert (arcs < 0.04).mean() >= 0.1, arcs.round(2)  # and lost for stretches

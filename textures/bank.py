@@ -161,6 +161,7 @@ def spec_from_dict(params: dict):
         params["operator"] = operator_from_dict(params["operator"])
         return StrokeSpec(**params)
     if kind == "sheet":
+        params.pop("channels", None)  # follows from the layer (in params so the file name does)
         return SheetSpec(**params)
     raise ValueError(f"bank entry kind must be 'cet', 'strokes', 'paper' or 'sheet', got {kind!r}")
 

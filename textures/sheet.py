@@ -8,8 +8,8 @@ parallel lines of laid paper) from which two tiles are made:
 - ``height``: the tooth, equalised to a uniform distribution in (0, 1), so that "charcoal sits
   where the height exceeds 1 - darkness" deposits exactly the drawing's mean tone (the
   compositor's tooth deposit, node_groups/sheet_compositor.py).
-- ``wobble``: a slow noise (about 8 pixels), uniform in (0, 1), that fades the contour's
-  offset copies in and out (the hand's wandering line).
+- ``wobble``: slow noises (about 8 and 40 pixels), uniform in (0, 1), that fade the contour's
+  offset copies in and out (the hand's wandering line) and lose it for a stretch.
 - ``relief``: the embossed height (its directional derivative), in [0, 1], which the compositor
   compresses near white as a shallow bump multiply.
 
@@ -118,9 +118,13 @@ def _equalised(field) -> np.ndarray:
 
 
 def sheet_wobble(width: int = 512, height: int = 512, seed: int = 0) -> np.ndarray:
-    """A slow periodic noise, uniform in (0, 1), float32: where the contour's copies wander."""
+    """Two slow periodic noises, uniform in (0, 1), as float32 (height, width, 4), for the
+    contour: R about 8 pixels (where its copies wander), G about 40 pixels (where a line is
+    lost for a stretch, and how wide it is drawn elsewhere); B repeats R, A is 1."""
     width, height, seed = validate.size("width", width), validate.size("height", height), validate.seed(seed)
-    return _equalised(paper_height(width, height, min(8.0, min(width, height) / 8.0), seed + 101))
+    wander = _equalised(paper_height(width, height, min(8.0, min(width, height) / 8.0), seed + 101))
+    stretch = _equalised(paper_height(width, height, min(40.0, min(width, height) / 8.0), seed + 211))
+    return np.stack([wander, stretch, wander, np.ones_like(wander)], axis=-1)
 
 
 def sheet_relief(width: int = 512, height: int = 512, kind: str = "medium", coarseness=None, light_angle: float = 135.0,
@@ -151,6 +155,10 @@ class SheetSpec:
     seed: int = 0
     kind = "sheet"
 
+    @property
+    def channels(self) -> int:
+        return 4 if self.layer == "wobble" else 1
+
     def __post_init__(self):
         if self.layer not in ("relief", "height", "wobble"):
             raise ValueError(f"layer must be 'relief', 'height' or 'wobble', got {self.layer!r}")
@@ -163,7 +171,7 @@ class SheetSpec:
     def params(self) -> dict:
         return {"kind": self.kind, "paper_type": self.paper_type, "layer": self.layer,
                 "coarseness": float(self.coarseness), "light_angle": float(self.light_angle), "width": self.width,
-                "height": self.height, "seed": self.seed}
+                "height": self.height, "seed": self.seed, "channels": self.channels}
 
     @property
     def name(self) -> str:
