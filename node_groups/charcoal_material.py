@@ -220,7 +220,7 @@ def _strokes(g: Graph, space: str, enhance, position):
     near, far = (g.add("ShaderNodeTexImage", name, {"interpolation": "Closest", "extension": "REPEAT"}, name,
                        Vector=at) for name, at in zip(STROKE_IMAGE_NODES[:2], (near_at, far_at)))
     regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
-                    Vector=position, Scale=1.0 / 110.0, Detail=0.0)
+                    Vector=position, Scale=1.0 / 70.0, Detail=0.0)
     return g.add("ShaderNodeGroup", STROKES_NODE, {"node_tree": Ref("node_group", STROKES)},
                  Near=near["Color"], Far=far["Color"], **{
                      "Enhanced Shade": enhance["Enhanced Shade"], "Near Rubbed": near["Alpha"],

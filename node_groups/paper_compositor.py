@@ -37,6 +37,9 @@ def paper_spec(edges: bool = False):
     return g.spec()
 
 
+TONED_RELIEF = 2.5  # the relief's depth on toned paper, times the paper type's
+
+
 def _srgb_to_linear(value: float) -> float:
     return value / 12.92 if value < 0.04045 else ((value + 0.055) / 1.055) ** 2.4
 
@@ -59,11 +62,19 @@ class PaperSettings:
     @property
     def chalk_amount(self) -> float:
         """White chalk in the lights: on toned paper only, unless set."""
-        return (0.0 if self.colour in ("white", "cream") else 1.0) if self.chalk is None else self.chalk
+        return (1.0 if self.toned else 0.0) if self.chalk is None else self.chalk
+
+    @property
+    def toned(self) -> bool:
+        return self.colour not in ("white", "cream")
 
     @property
     def relief_depth(self) -> float:
-        return paper_type(self.paper_type).depth if self.depth is None else self.depth
+        """The paper type's depth, deeper on a toned sheet: the same relief is faint on a mid
+        tone (viewers saw "one perfectly even flat colour, no texture")."""
+        if self.depth is not None:
+            return self.depth
+        return paper_type(self.paper_type).depth * (TONED_RELIEF if self.toned else 1.0)
 
     @property
     def tooth_share(self) -> float:

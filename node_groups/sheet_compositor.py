@@ -30,7 +30,7 @@ FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
 # (below 1, so even the fullest chalk breaks on the tooth: viewers took solid chalk for
 # "posterized specular highlights").
-CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 1.0, 0.8, 0.55
+CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.85, 0.8, 0.75
 # How much of a line the tooth breaks: at 0.8 viewers saw "a chain of even dots"; the pressure
 # along the line now breaks it, the tooth only roughens it.
 LINE_TOOTH = 0.45
