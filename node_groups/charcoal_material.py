@@ -207,8 +207,9 @@ def _zoom_octave(g: Graph):
     return scale, blend
 
 
-def _strokes(g: Graph, space: str, enhance, position):
-    """The stroke texture at two octaves of the surface, and the Charcoal Strokes group."""
+def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = False):
+    """The stroke texture at two octaves of the surface, and the Charcoal Strokes group.
+    one_direction: no regions of the other direction (a ground's cast shadows, hatched one way)."""
     stroke_position = enhance["Stroke Position"]
     if space == "object":
         scale, blend = _zoom_octave(g)
@@ -225,7 +226,7 @@ def _strokes(g: Graph, space: str, enhance, position):
                  Near=near["Color"], Far=far["Color"], **{
                      "Enhanced Shade": enhance["Enhanced Shade"], "Near Rubbed": near["Alpha"],
                      "Far Rubbed": far["Alpha"], "Octave Blend": blend, "Region": regions["Color"],
-                     "Following Form": enhance["Following Form"]})
+                     "Following Form": 1.0 if one_direction else enhance["Following Form"]})
 
 
 def _aov(g: Graph, name: str, value) -> None:
@@ -269,7 +270,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
                       "CET", Vector=enhance["Lookup"])
         grain, rubbed, smudge_shade = image["Color"], image["Color"], enhance["Enhanced Shade"]
     else:
-        strokes = _strokes(g, space, enhance, position)
+        strokes = _strokes(g, space, enhance, position, one_direction=light == "shadow")
         grain, rubbed, smudge_shade = strokes["Strokes"], strokes["Rubbed"], strokes["Smudge Shade"]
         if light != "shadow":  # a ground's open paper is not a light to chalk in
             _aov(g, "charcoal_chalk", strokes["Chalk"])

@@ -177,7 +177,7 @@ def _turn(a: float, b: float) -> float:
 def test_hatching_turns_with_the_form_near_the_outline(bpy_module, tmp_path):
     """Follow form: near a ball's outline the strokes run along it (upright at the left and right
     rims, level at the top and bottom), while the middle, facing the view, keeps the drawing's
-    angle; with follow_form 0 the whole ball has one direction."""
+    angle; with follow_form 0 the rims keep the drawing's directions."""
     from charcoal.charcoal_addon import api
 
     size = 192
@@ -202,7 +202,9 @@ def test_hatching_turns_with_the_form_near_the_outline(bpy_module, tmp_path):
         assert _turn(turned[side], 90.0) <= 25.0, turned
     for side in ("top", "bottom"):
         assert _turn(turned[side], 0.0) <= 25.0, turned
-    assert _turn(one["left"], one["top"]) <= 15.0, one  # one direction without it
+    # Without it, the drawing's angle (45) or, in some regions, the texture's second direction.
+    for side in ("left", "right", "top", "bottom"):
+        assert min(_turn(one[side], 45.0), _turn(one[side], 45.0 + 62.0)) <= 15.0, one
     changed = np.abs(following - straight) > 2 / 255
 
     def share(y, x):

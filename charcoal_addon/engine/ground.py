@@ -34,7 +34,8 @@ SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any 
 # contact shadow alone (contact / (1 + contact) of the light: 1/2 at contact 1) a mid-dark 0.3;
 # both, where they meet, the darkest.
 GROUND_TONES = ((0.0, 0.05), (0.3, 0.05), (0.36, 0.3), (0.62, 0.3), (0.68, 1.0), (1.0, 1.0))
-GROUND_STROKE_ANGLE = 15.0  # degrees from the picture's horizontal
+GROUND_STROKE_ANGLE = 20.0  # degrees from the picture's horizontal
+GROUND_JITTER = 0.07  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
 
 
@@ -171,10 +172,12 @@ def add(scene, objects, settings, contact: float):
     # An artist lays a cast shadow as one flat tone, hatched in one direction, flatter than the
     # figures' strokes (the receding plane), darker where the contact shadow joins it; not a
     # rendered penumbra. So three flat tones with steep steps (GROUND_TONES), their edges made
-    # ragged by the tone jitter; no cross-hatching, no per-object turn.
+    # ragged by the tone jitter; no cross-hatching, no per-object turn, no turn with the form
+    # (a flat ground's normal, seen from above, would turn every stroke level: viewers saw
+    # "stacked horizontal rectangular smears").
     if settings.grain_mode == "strokes":
-        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=0.1, hatching=0.0,
-                                    direction_variety=0.0, stroke_angle=GROUND_STROKE_ANGLE)
+        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=GROUND_JITTER, hatching=0.0,
+                                    direction_variety=0.0, follow_form=0.0, stroke_angle=GROUND_STROKE_ANGLE)
     return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
 
 
