@@ -135,7 +135,9 @@ PRESETS = {
     "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=1.0),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).
-    "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12),
+    # Its lights' edge made ragged by the tone jitter (a hard iso-line of the shade read as
+    # "a render's highlight cut out at a threshold").
+    "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12, tone_jitter=0.15),
     # Toon as a value study: three flat tones whose edges are ragged strokes, not cel-shading
     # thresholds (viewers' word for two levels with hard edges).
     "toon": CharcoalSettings(operator="step", levels=3, paper_light=0.9, hatching=0.3, smudge=0.3, tone_jitter=0.2,
