@@ -120,13 +120,13 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
     weighted = g.math("MULTIPLY", g.math("MULTIPLY", sharp, found, name="Found Edge"), kept, name="Weighted Edge")
     # Widened where the stretch noise is high (up to a pixel each way): 1 to 3 pixels wide.
     breadth = clamp01(g, g.math("MULTIPLY_ADD", stretch, 2.0, -0.3, name="Breadth Gain"), "Line Breadth")
-    edge = weighted
+    around = None
     for i, (dx, dy) in enumerate(((1, 0), (-1, 0), (0, 1), (0, -1))):
         moved = g.add("CompositorNodeRGBToBW", f"Edge Widen {i} Grey", Image=g.add(
             "CompositorNodeTranslate", f"Edge Widen {i}", {}, "Widen", Image=weighted, X=float(dx), Y=float(dy))["Image"])
-        widened = g.math("MULTIPLY", breadth, g.math("ADD", on_frame, moved["Val"], name=f"Edge Widen {i} On Frame"),
-                         name=f"Edge Widen {i} Breadth")
-        edge = g.math("MAXIMUM", edge, widened, name=f"Edge Widened {i}")
+        moved = g.math("ADD", on_frame, moved["Val"], name=f"Edge Widen {i} On Frame")
+        around = moved if around is None else g.math("MAXIMUM", around, moved, name=f"Edge Widened {i}")
+    edge = g.math("MAXIMUM", weighted, g.math("MULTIPLY", around, breadth, name="Widened By Breadth"), name="Widened Edge")
     # Where the hand pressed: the slow noise, and the noise folded about its middle (|2w - 1|,
     # heavy where the noise is at either extreme), a second pattern from the same sample. (A
     # second, shifted sample would differ on 4.2, whose frame-sized tile wraps at the frame.)
