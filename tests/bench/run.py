@@ -210,10 +210,12 @@ def bench_simplify() -> list[dict]:
         bpy.context.evaluated_depsgraph_get().update()
 
     plain = best_of(evaluate, repeat=5)
-    steady_plain = _render_seconds(bpy)
+    bpy.ops.render.render(write_still=False)  # warm: the first render after a change uploads the mesh
+    steady_plain = _render_seconds(bpy, repeat=3)
     api.configure(mat, simplify="on")
     smoothed = best_of(evaluate, repeat=5)
-    steady_smoothed = _render_seconds(bpy)
+    bpy.ops.render.render(write_still=False)
+    steady_smoothed = _render_seconds(bpy, repeat=3)
     return [{"name": f"simplify: mesh change, bunny {triangles // 1000}k tris", "seconds": smoothed,
              "baseline": "the same mesh change without it", "baseline_seconds": plain, "ratio": smoothed / plain},
             {"name": "simplify: steady render (no mesh change)", "seconds": steady_smoothed,
