@@ -227,7 +227,7 @@ MATERIAL = (
     Setting("smudge", "float", 0.0, hard=(0.0, 1.0), animates=True, node=SMUDGE_NODE, socket="Smudge",
             flag="--smudge", help="0 grainy strokes only .. 1 the paper's smudged look",
             section="Smudge and Light", label="Smudge"),
-    Setting("reflected_light", "float", 0.2, hard=(0.0, 1.0), animates=True, node=REFLECTED_NODE,
+    Setting("reflected_light", "float", 0.1, hard=(0.0, 1.0), animates=True, node=REFLECTED_NODE,
             socket="Value_001", expression="-v", flag="--reflected-light",
             help="lift of the shadow's far side (0: the paper's clamped N.L)", section="Smudge and Light",
             label="Reflected Light"),

@@ -24,7 +24,7 @@ from .graph import Graph
 
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
-LOST = 0.12  # the weight of a contour on the lightest side: faint, not gone
+LOST = 0.06  # the weight of a contour on the lightest side: faint, not gone
 LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretches
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth

@@ -35,7 +35,7 @@ SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any 
 # both, where they meet, the darkest.
 GROUND_TONES = ((0.0, 0.05), (0.3, 0.05), (0.36, 0.3), (0.62, 0.3), (0.68, 1.0), (1.0, 1.0))
 GROUND_STROKE_ANGLE = 20.0  # degrees from the picture's horizontal
-GROUND_JITTER = 0.07  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
+GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
 
 
