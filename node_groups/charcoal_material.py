@@ -259,8 +259,9 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     lookup = {"Shade": shade, "Curve Shade": curve["Value"], "Grain Position": position}
     if mode == "strokes":
-        turned, form = _turned_per_object(g, position, _form_normal(g, space, normal))
-        lookup.update({"Grain Position": turned, **({"Form Normal": form} if form is not None else {})})
+        lookup["Grain Position"], form = _turned_per_object(g, position, _form_normal(g, space, normal))
+        if form is not None:  # UV grain has no plane to turn in
+            lookup["Form Normal"] = form
     enhance = g.add("ShaderNodeGroup", ENHANCE_NODE, {"node_tree": Ref("node_group", ENHANCE)}, **lookup)
     if mode == "paper":
         # Closest: the CET is already blurred at texel scale and drawn at about a texel per pixel,

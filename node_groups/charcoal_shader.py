@@ -54,9 +54,9 @@ def _form_angle(g: Graph, angle):
     # The turn from the drawing's angle to the outline's, as lines: within +-90 degrees.
     turn = g.math("WRAP", g.math("SUBTRACT", outline, angle, name="Turn To Outline"), 1.5707963, -1.5707963,
                   name="Shortest Turn")
-    sideways = g.math("SQRT", g.math("MULTIPLY_ADD", form["X"], form["X"],
-                      g.math("MULTIPLY", form["Y"], form["Y"], name="Normal Y Squared"), name="Normal XY Squared"),
-                      name="Sideways")
+    squared = g.math("MULTIPLY_ADD", form["X"], form["X"], g.math("MULTIPLY", form["Y"], form["Y"],
+                                                                   name="Normal Y Squared"), name="Normal XY Squared")
+    sideways = g.math("SQRT", squared, name="Sideways")  # 0 facing the view, 1 edge-on
     turning = g.clamp(g.math("MULTIPLY_ADD", sideways, 2.5, -0.6, name="Turning Away"), name="Turning")
     wanted = g.math("MULTIPLY", g.math("MULTIPLY", turn, turning, name="Turn Where Turning"), follow, name="Wanted Turn")
     steps = g.math("ROUND", g.math("DIVIDE", wanted, FORM_STEP, name="Turn Steps"), name="Whole Steps")
