@@ -256,13 +256,15 @@ def remove_paper(scene=None) -> bool:
     return removed
 
 
-def add_ground(objects=None, *, scene=None, material=None, contact=1.0, **changes):
+def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_line=charcoal_ground.TABLE_LINE,
+               **changes):
     """A ground under the figures that shows only their cast and contact shadows, drawn with
     their material's strokes (nothing else of it is drawn); returns its material.
 
     objects: the figures (default: the scene's charcoal objects); material: whose style the
     shadows are drawn in (default: the first figure's charcoal material); contact: darkness of
     the contact shadow, 0 (none) to 1 (as dark as the cast shadow; half the light stays in each);
+    table_line: how dark the table's back edge is drawn behind the figures, 0 (none) to 1;
     changes: material settings for the ground (any style setting). Adding again moves it under
     the figures as they stand now."""
     scene = _scene(scene)
@@ -277,8 +279,9 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, **change
         base = base.updated(**changes)
     except (TypeError, ValueError) as error:
         raise CharcoalError(str(error).splitlines()[0]) from None
-    if isinstance(contact, bool) or not isinstance(contact, (int, float)) or not 0.0 <= contact <= 1.0:
-        raise CharcoalError(f"contact must be a number in [0, 1], got {contact!r}")
+    for name, value in (("contact", contact), ("table_line", table_line)):
+        if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 <= value <= 1.0:
+            raise CharcoalError(f"{name} must be a number in [0, 1], got {value!r}")
     if base.light == "shadow":
         raise CharcoalError("add_ground draws the shadows of figures lit by key, headlight, sun or scene")
     charcoal_material.check(base)
@@ -286,7 +289,7 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, **change
     existing = _material_named(charcoal_ground.GROUND_NAME)  # a linked one is refused here, first
     if existing is not None and not charcoal_material.is_charcoal(existing):
         raise CharcoalError(f"a material named {charcoal_ground.GROUND_NAME!r} is not Charcoal's: rename it first")
-    ground, settings = charcoal_ground.add(scene, figures, base, float(contact))
+    ground, settings = charcoal_ground.add(scene, figures, base, float(contact), float(table_line))
     # The ground's own grain plane (strokes in the picture plane), as apply() lays a figure's.
     settings = _resolve_grain_space(settings, [ground], {}, scene)
     mat = existing or bpy.data.materials.new(charcoal_ground.GROUND_NAME)

@@ -22,6 +22,7 @@ from .charcoal_strokes import STROKES
 from .graph import Graph
 from .settings import CharcoalSettings
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -39,6 +40,7 @@ CAMERA_FOCAL_NODE = "Camera Focal"
 CAMERA_TYPE_NODE = "Camera Type"
 NOISE_NODE = "Stroke Regions"
 OUTPUT_NODE = "Material Output"
+TABLE_WAVER = 1.5  # how far (in half-widths of the line) a ground's table line wavers
 # The smoothed shading normal a Geometry Nodes modifier writes (object space), if any.
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
 # Float AOVs (view-layer passes) the material writes, for compositing (the paper registers them).
@@ -136,6 +138,31 @@ def _grain_position(g: Graph, space: str):
                  Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
 
+def _table_line(g: Graph, geometry, wobble):
+    """A ground's table line: the lightness (1 - darkness) of the table's back edge behind the
+    figures, a world line on the ground (table_edge: a x + b y - c, 1 at half the line's width),
+    wavering and pressed unevenly by `wobble` (the jitter's smeared strokes, 0..1): a drawing's
+    setting, not a rendered horizon. Figures in front hide it."""
+    at = g.add("ShaderNodeSeparateXYZ", "Table Position", Vector=geometry["Position"])
+    flat = g.add("ShaderNodeCombineXYZ", "Table Point", X=at["X"], Y=at["Y"], Z=1.0)["Vector"]
+    offset = g.add("ShaderNodeVectorMath", TABLE_EDGE_NODE, {"operation": "DOT_PRODUCT"}, "Table Edge (a, b, -c)",
+                   Vector=flat, Vector_001=(0.0, 1.0, 0.0))["Value"]
+    wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, offset, name="Table Line Wavers")
+    across = g.math("ABSOLUTE", g.math("SUBTRACT", wavered, TABLE_WAVER / 2, name="Table Line Centred"),
+                    name="Table Line Across")
+    on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
+    pressure = g.clamp(g.math("MULTIPLY_ADD", wobble, 3.0, -0.4, name="Table Line Pressure"), name="Table Pressure")
+    # Lost towards the sheet's sides: drawn across the still life, not ruled across the frame.
+    side = g.add("ShaderNodeSeparateXYZ", "Table Frame Position", Vector=g.add(
+        "ShaderNodeTexCoord", "Table Frame Coordinate")["Window"])["X"]
+    middle = g.math("ABSOLUTE", g.math("SUBTRACT", side, 0.5, name="Table From Middle"), name="Table Off Middle")
+    kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", middle, g.math("MULTIPLY", wobble, 0.15, name="Table End Waver"),
+                                                 name="Table End"), -5.0, 2.3, name="Table Line Ends"), name="Table Kept")
+    darkness = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", on_line, pressure, name="Table Line Pressed"),
+                                         kept, name="Table Line Drawn"), 0.0, name=TABLE_NODE, label="Table line weight")
+    return g.math("SUBTRACT", 1.0, darkness, name="Table Line Lightness")
+
+
 def _jittered(g: Graph, shade, position):
     """shade + (s - 1/2) x jitter, s the smeared strokes of the stroke texture at a quarter of
     the grain's scale: where each tone ends moves by stroke-shaped amounts, so a hard band edge
@@ -146,7 +173,7 @@ def _jittered(g: Graph, shade, position):
                   "Jitter strokes", Vector=at)["Alpha"]
     wobble = g.math("MULTIPLY", g.math("SUBTRACT", noise, 0.5, name="Centred Jitter"), 0.0, name=JITTER_NODE,
                     label="Tone jitter")
-    return g.math("ADD", shade, wobble, name="Jittered Shade")
+    return g.math("ADD", shade, wobble, name="Jittered Shade"), noise
 
 
 def _turned_per_object(g: Graph, position, form_normal):
@@ -255,7 +282,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     shade = _reflected(g, _light_stage(g, light, geometry, normal))
     position = _grain_position(g, space)
     if mode == "strokes":
-        shade = _jittered(g, shade, position)
+        shade, wobble = _jittered(g, shade, position)
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     lookup = {"Shade": shade, "Curve Shade": curve["Value"], "Grain Position": position}
     if mode == "strokes":
@@ -277,6 +304,10 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
             _aov(g, "charcoal_chalk", strokes["Chalk"])
     if light != "shadow":
         _contour_aov(g, normal)
+    if light == "shadow" and mode == "strokes":  # the table line, drawn with the shadows' charcoal
+        drawn = _table_line(g, geometry, wobble)
+        grain = g.math("MULTIPLY", grain, drawn, name="Grain With Table Line")
+        rubbed = g.math("MULTIPLY", rubbed, drawn, name="Rubbed With Table Line")
     smudge = g.add("ShaderNodeGroup", SMUDGE_NODE, {"node_tree": Ref("node_group", SMUDGE)},
                    Grain=grain, Shade=enhance["Shade"], **{
                        "Rubbed Grain": rubbed, "Enhanced Shade": enhance["Enhanced Shade"],

@@ -13,6 +13,7 @@ from dataclasses import asdict, fields, replace
 
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
+from .settings_table import TABLE_EDGE_NODE, TABLE_NODE
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
@@ -39,6 +40,7 @@ class CharcoalSettings:
         data["curve"] = [list(p) for p in self.curve]
         data["object_plane"] = list(self.object_plane)
         data["object_scale"] = list(self.object_scale)
+        data["table_edge"] = list(self.table_edge)
         return data
 
     @classmethod
@@ -53,11 +55,11 @@ class CharcoalSettings:
         try:
             if "curve" in data:
                 data["curve"] = tuple(tuple(p) for p in data["curve"])
-            for key in ("object_plane", "object_scale"):
+            for key in ("object_plane", "object_scale", "table_edge"):
                 if key in data:
                     data[key] = tuple(data[key])
         except TypeError:
-            raise ValueError("curve must be (x, y) pairs and object_plane/object_scale 3 numbers") from None
+            raise ValueError("curve must be (x, y) pairs and object_plane/object_scale/table_edge 3 numbers") from None
         return cls(**data)
 
     def updated(self, **changes) -> "CharcoalSettings":
@@ -109,7 +111,11 @@ class CharcoalSettings:
         (animatable ones included: the value their driver gives)."""
         values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
                   for row in MATERIAL if row.socket
-                  and (row.node not in (STROKES_NODE, VARIETY_NODE, JITTER_NODE) or self.grain_mode == "strokes")}
+                  and (row.node not in (STROKES_NODE, VARIETY_NODE, JITTER_NODE) or self.grain_mode == "strokes")
+                  and (row.node != TABLE_NODE or self.light == "shadow")}
+        if self.light == "shadow":
+            a, b, c = self.table_edge
+            values[(TABLE_EDGE_NODE, "Vector_001")] = (a, b, -c)
         spec = self.texture_spec()
         values[(ENHANCE_NODE, "Texture Width")] = float(spec.width)
         values[(ENHANCE_NODE, "Texture Height")] = float(spec.height)

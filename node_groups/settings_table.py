@@ -33,6 +33,8 @@ ZOOM_NODE = "Zoom Octave"
 VARIETY_NODE = "Direction Variety"
 JITTER_NODE = "Tone Jitter"
 FORM_PLANE_NODE = "Form Plane"  # the shading normal carried into the object grain plane
+TABLE_NODE = "Table Line Weight"  # a ground's: the table's back edge
+TABLE_EDGE_NODE = "Table Edge"
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
@@ -236,6 +238,11 @@ MATERIAL = (
             "(from the viewer), sun (a Sun object), scene (every light), shadow (a ground: only a Sun's cast "
             "shadow and the contact shadow are drawn, the rest is bare paper)",
             section="Smudge and Light", label="Light"),
+    Setting("table_line", "float", 0.0, hard=(0.0, 1.0), animates=True, node=TABLE_NODE, socket="Value_001",
+            help="light shadow (a ground): how dark the table's back edge is drawn behind the figures (0: none)"),
+    Setting("table_edge", "vector3", (0.0, 1.0, 0.0), hard=(-1e9, 1e9), unit="1/half-width",
+            help="light shadow: the table's back edge, the world line a x + b y = c as (a, b, c), scaled so "
+            "that a x + b y - c is 1 half a line's width away (set by the ground from the camera)"),
     Setting("sun", "name", "", help="the Sun object of light sun or shadow", section="Smudge and Light", label="Sun"),
     Setting("stage", "choice", "final", choices=STAGES, node=SMUDGE_NODE, socket="Stage", flag="--stage",
             help="what the material shows (the paper's Figure 2): final, shade N.L, enhanced C(N.L), grain",

@@ -127,7 +127,8 @@ def test_ground_input_is_validated(bpy_module):
 
     scene, cube, sun, mat = _cube_scene(bpy_module)
     before = set(bpy_module.data.objects.keys())
-    for kwargs in ({"contact": -1.0}, {"contact": "x"}, {"nonsense": 1}, {"light": "shadow"}, {"gamma": -2}):
+    for kwargs in ({"contact": -1.0}, {"contact": "x"}, {"nonsense": 1}, {"light": "shadow"}, {"gamma": -2},
+                   {"table_line": 2.0}, {"table_line": float("nan")}, {"table_line": True}):
         with pytest.raises(api.CharcoalError) as error:
             api.add_ground(scene=scene, **kwargs)
         assert "\n" not in str(error.value)
@@ -171,3 +172,49 @@ def test_a_foreign_object_with_the_grounds_name_is_left_alone(bpy_module):
         api.add_ground(scene=scene)
     assert (set(bpy_module.data.objects.keys()), set(bpy_module.data.lights.keys()),
             set(bpy_module.data.materials.keys())) == before
+
+
+def test_the_table_line_is_drawn_behind_the_figure_and_lost_towards_the_sides(bpy_module, tmp_path):
+    """Seen from the side, the ground draws the table's back edge: a line across the picture
+    just behind the figure, at the row where that edge projects, hidden by the figure, lost
+    towards the sheet's sides; none from above, and none at table_line 0."""
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+
+    scene, sphere = sphere_scene(160, segments=32, rings=16)
+    camera = scene.camera
+    camera.data.type = "PERSP"
+    camera.location = (0.0, -9.0, 2.5)
+    camera.rotation_euler = (1.32, 0.0, 0.0)  # looking along +y, a little down
+    bpy_module.context.view_layer.update()
+    api.apply([sphere], preset="light_sketch")
+    api.add_ground(scene=scene, table_line=0.0)
+    without = render(tmp_path, "without", scene, samples=2)
+    material = api.add_ground(scene=scene, table_line=1.0)
+    settings = api.settings_of(material)
+    assert settings.table_line == 1.0
+    drawn = render(tmp_path, "with", scene, samples=2)
+    a, b, c = settings.table_edge
+    assert abs(a) < 1e-6 and b > 0  # across the view: a line of constant y, behind the sphere (y > 1)
+    def pixel(point):
+        at = world_to_camera_view(scene, camera, Vector(point))
+        return np.array([at.x * 160, (1.0 - at.y) * 160])
+
+    row = round(pixel((0.0, c / b, -1.0))[1])
+    centre = pixel((0.0, 0.0, 0.0))
+    radius = np.linalg.norm(pixel((1.0, 0.0, 0.0)) - centre)
+    rows, columns = np.mgrid[0:160, 0:160]
+    sphere = np.hypot(columns + 0.5 - centre[0], rows + 0.5 - centre[1]) < radius - 1.5
+    line = (without - drawn) > 0.15
+    assert 20 < row < centre[1] + radius  # behind the figure's foot, in the picture
+    left = line[:, 32:int(centre[0] - radius - 2)]  # between the sheet's side and the sphere
+    assert left.shape[1] > 8
+    assert left[row - 4:row + 5].any(axis=0).mean() > 0.6  # drawn along the edge's row
+    assert not left[:row - 6].any() and not left[row + 7:].any()  # and nowhere else
+    assert line[sphere].mean() < 0.01  # hidden by the figure in front
+    assert not line[:, :8].any() and not line[:, -8:].any()  # lost towards the sides
+    camera.location, camera.rotation_euler = (0.0, 0.0, 10.0), (0.0, 0.0, 0.0)
+    bpy_module.context.view_layer.update()
+    assert api.settings_of(api.add_ground(scene=scene, table_line=1.0)).table_line == 0.0  # from above: none

@@ -21,8 +21,10 @@ drawing's light says. Everything made here is tagged and removed again by `remov
 from __future__ import annotations
 
 import bpy
+from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Matrix, Vector
 
+from .camera import frame_size as camera_frame
 from ...node_groups.charcoal_material import CONTACT_LIGHT, KEY_LIGHT_VIEW
 from .messages import CharcoalError
 
@@ -36,6 +38,9 @@ SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any 
 GROUND_TONES = ((0.0, 0.05), (0.3, 0.05), (0.36, 0.3), (0.62, 0.3), (0.68, 1.0), (1.0, 1.0))
 GROUND_STROKE_ANGLE = 20.0  # degrees from the picture's horizontal
 GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
+# The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
+TABLE_MARGIN, TABLE_LINE_PX = 0.35, 1.6
+TABLE_LINE = 0.85  # its darkness by default
 CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
 
 
@@ -162,8 +167,37 @@ def check(scene, objects, settings) -> None:
         raise CharcoalError("the ground's shadow with light 'scene' needs a Sun light in the scene")
 
 
-def add(scene, objects, settings, contact: float):
-    """The ground under `objects`; returns (ground object, the settings for its material)."""
+def table_edge(scene, objects, z: float):
+    """The table's back edge on the ground at height z: (a, b, c), the world line a x + b y = c
+    across the view, TABLE_MARGIN behind the figures, scaled to half a line's width on screen
+    now (TABLE_LINE_PX); None where the camera looks (nearly) straight down or there is none."""
+    camera = scene.camera
+    if camera is None:
+        return None
+    forward = camera.matrix_world.to_3x3() @ Vector((0.0, 0.0, -1.0))
+    across = Vector((forward.x, forward.y))
+    if across.length < 0.2:  # from above, a table has no back edge in the picture
+        return None
+    away = across.normalized()
+    corners = [obj.matrix_world @ Vector(c) for obj in objects for c in obj.bound_box]
+    centre, radius, _ = figures_bounds(objects)
+    back = max(Vector((c.x, c.y)).dot(away) for c in corners) + TABLE_MARGIN * radius
+    point = Vector((centre.x, centre.y)) + away * (back - Vector((centre.x, centre.y)).dot(away))
+    on_ground = Vector((point.x, point.y, z))
+    step = 0.01 * radius
+    width, height = camera_frame(scene)
+    ends = [world_to_camera_view(scene, camera, on_ground + Vector((away.x, away.y, 0.0)) * t) for t in (0.0, step)]
+    pixels = ((ends[1].x - ends[0].x) * width, (ends[1].y - ends[0].y) * height)
+    per_unit = (pixels[0] ** 2 + pixels[1] ** 2) ** 0.5 / step
+    if ends[0].z <= 0 or per_unit <= 0:  # behind the camera
+        return None
+    half_width = TABLE_LINE_PX / per_unit
+    return (away.x / half_width, away.y / half_width, back / half_width)
+
+
+def add(scene, objects, settings, contact: float, table_line: float = 0.0):
+    """The ground under `objects`; returns (ground object, the settings for its material).
+    table_line: how dark the table's back edge is drawn (0: none)."""
     check(scene, objects, settings)
     centre, radius, low = figures_bounds(objects)
     sun = shadow_light(scene, settings)
@@ -178,6 +212,11 @@ def add(scene, objects, settings, contact: float):
     if settings.grain_mode == "strokes":
         settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=GROUND_JITTER, hatching=0.0,
                                     direction_variety=0.0, follow_form=0.0, stroke_angle=GROUND_STROKE_ANGLE)
+    edge = table_edge(scene, objects, low) if table_line > 0 else None
+    if edge is not None and settings.grain_mode == "strokes":
+        settings = settings.updated(table_line=table_line, table_edge=edge)
+    else:
+        settings = settings.updated(table_line=0.0)
     return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
 
 

@@ -9,6 +9,7 @@ import bpy
 
 from ...node_groups import PRESETS
 from .. import api
+from ..engine.ground import TABLE_LINE
 from . import styles
 
 PRESET_ITEMS = [("NONE", "Current Settings", "Keep the active material's settings (or the defaults)")] + [
@@ -245,9 +246,12 @@ class CHARCOAL_OT_ground(_SceneAddOrRemove, bpy.types.Operator):
                                           ("REMOVE", "Remove", "Take the ground away")])
     contact: bpy.props.FloatProperty(name="Contact Shadow", default=1.0, min=0.0, max=1.0,
                                      description="Darkness of the contact shadow under the figures (0: none)")
+    table_line: bpy.props.FloatProperty(name="Table Line", default=TABLE_LINE, min=0.0, max=1.0,
+                                        description="Darkness of the table's back edge drawn behind the figures "
+                                        "(0: none; none when the camera looks straight down)")
 
     def add(self, context):
-        api.add_ground(scene=context.scene, contact=self.contact)
+        api.add_ground(scene=context.scene, contact=self.contact, table_line=self.table_line)
         return "Ground under the figures: their shadows are drawn on it"
 
     def remove(self, context):

@@ -18,7 +18,8 @@ from ...node_groups import PRESETS, STYLE_PAPER, CharcoalSettings
 from .. import api
 from ..engine.texture_cache import ROOT_PACKAGE
 
-PLACEMENT = ("grain_space", "uv_map", "object_plane", "object_scale", "light", "sun")
+# Where a material sits (its grain plane, light, a ground's table edge): not part of its look.
+PLACEMENT = ("grain_space", "uv_map", "object_plane", "object_scale", "light", "sun", "table_line", "table_edge")
 MAX_BYTES = 64 * 1024  # a style is a few hundred bytes: anything far larger is not one
 NAME = re.compile(r"^[\w][\w \-]{0,62}$")
 
