@@ -40,7 +40,8 @@ CAMERA_FOCAL_NODE = "Camera Focal"
 CAMERA_TYPE_NODE = "Camera Type"
 NOISE_NODE = "Stroke Regions"
 OUTPUT_NODE = "Material Output"
-TABLE_WAVER = 1.5  # how far (in half-widths of the line) a ground's table line wavers
+# How far (in half-widths of the line) a ground's table line wavers, and how far it bows.
+TABLE_WAVER, TABLE_BOW = 1.5, 2.0
 # The smoothed shading normal a Geometry Nodes modifier writes (object space), if any.
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
 # Float AOVs (view-layer passes) the material writes, for compositing (the paper registers them).
@@ -147,15 +148,19 @@ def _table_line(g: Graph, geometry, wobble):
     flat = g.add("ShaderNodeCombineXYZ", "Table Point", X=at["X"], Y=at["Y"], Z=1.0)["Vector"]
     offset = g.add("ShaderNodeVectorMath", TABLE_EDGE_NODE, {"operation": "DOT_PRODUCT"}, "Table Edge (a, b, -c)",
                    Vector=flat, Vector_001=(0.0, 1.0, 0.0))["Value"]
-    wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, offset, name="Table Line Wavers")
+    # Across the frame (0 .. 1): a hand's long line bows a little over its length and is not
+    # ruled; it is lost towards the sheet's sides, a little sooner on the right.
+    side = g.add("ShaderNodeSeparateXYZ", "Table Frame Position", Vector=g.add(
+        "ShaderNodeTexCoord", "Table Frame Coordinate")["Window"])["X"]
+    bow = g.math("MULTIPLY", g.math("SINE", g.math("MULTIPLY_ADD", side, 5.0, 0.7, name="Table Bow Phase"),
+                                    name="Table Bow Wave"), TABLE_BOW, name="Table Bow")
+    wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, g.math("ADD", offset, bow, name="Table Line Bowed"),
+                     name="Table Line Wavers")
     across = g.math("ABSOLUTE", g.math("SUBTRACT", wavered, TABLE_WAVER / 2, name="Table Line Centred"),
                     name="Table Line Across")
     on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
     pressure = g.clamp(g.math("MULTIPLY_ADD", wobble, 3.0, -0.4, name="Table Line Pressure"), name="Table Pressure")
-    # Lost towards the sheet's sides: drawn across the still life, not ruled across the frame.
-    side = g.add("ShaderNodeSeparateXYZ", "Table Frame Position", Vector=g.add(
-        "ShaderNodeTexCoord", "Table Frame Coordinate")["Window"])["X"]
-    middle = g.math("ABSOLUTE", g.math("SUBTRACT", side, 0.5, name="Table From Middle"), name="Table Off Middle")
+    middle = g.math("ABSOLUTE", g.math("SUBTRACT", side, 0.47, name="Table From Middle"), name="Table Off Middle")
     kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", middle, g.math("MULTIPLY", wobble, 0.15, name="Table End Waver"),
                                                  name="Table End"), -5.0, 2.3, name="Table Line Ends"), name="Table Kept")
     darkness = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", on_line, pressure, name="Table Line Pressed"),

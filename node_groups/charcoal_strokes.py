@@ -23,7 +23,11 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 4  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes, Following Form
+STROKES_VERSION = 5  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
+# Following Form; 5: an underlayer in the darks
+
+
+UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
 
 
 def _unit(g: Graph, operation: str, a, b, c=None, name: str = "", label: str = ""):
@@ -59,6 +63,8 @@ def strokes_spec():
     darkest = g.input("Darkest", **socket_options(MATERIAL, "Darkest"), description="Tone of the heaviest charcoal")
     softness = g.input("Softness", **socket_options(MATERIAL, "Softness"), description="Tone range of a mark's edge")
     hatching = g.input("Hatching", **socket_options(MATERIAL, "Hatching"), description="Cross-hatching in the darks")
+    underlayer = g.input("Underlayer", **socket_options(MATERIAL, "Underlayer"),
+                         description="Darkness of the tone laid under the strokes at the darkest")
     smudge_depth = g.input("Smudge Depth", **socket_options(MATERIAL, "Smudge Depth"),
                            description="How far smudging darkens by the enhanced shade")
 
@@ -92,6 +98,15 @@ def strokes_spec():
                   _mark(g, rubbed_field, g.math("MULTIPLY", tone, 0.5, name="Fill Tone"), 4.0, "Fill Marks"),
                   name="Shadow Fill")
     marks = g.math("MAXIMUM", marks, g.math("MULTIPLY", fill, 0.85, name="Fill Amount"), name="Marks")
+    # Under the strokes in the darks, a tone laid first (the stick's side, rubbed in), so the gaps
+    # between strokes are grey, not paper: viewers saw the gaps of the darks as "sharp-edged light
+    # islands, camouflage", tone computed from a render rather than built up with marks. The
+    # rubbed field gives it the strokes' grain; the sheet's tooth breaks it into pits.
+    grained = g.math("MULTIPLY_ADD", rubbed_field, 0.5, 0.75, name="Under Grain")
+    under = _unit(g, "MULTIPLY", g.math("MULTIPLY", _unit(g, "MULTIPLY_ADD", tone, -1.0 / UNDER_BELOW, 1.0,
+                                                          name="Under Darks"), grained, name="Grained Under"),
+                  underlayer, name="Underlayer")
+    marks = g.math("MAXIMUM", marks, under, name="Marks On Underlayer")
 
     # Rubbed: the blurred field with a wide ramp gives mid greys, and the strokes stay on top.
     rubbed_marks = _mark(g, rubbed_field, tone, 5.0, "Rubbed Marks")

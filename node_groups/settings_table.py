@@ -187,6 +187,10 @@ MATERIAL = (
             section="Strokes", label="Tone Jitter"),
     Setting("hatching", "float", 0.5, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Hatching",
             flag="--hatching", help="strokes: cross-hatching in the darks", section="Strokes", label="Hatching"),
+    Setting("underlayer", "float", 0.6, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Underlayer",
+            flag="--underlayer", help="strokes: darkness of a tone laid under the strokes in the darks (the stick's "
+            "side, rubbed in), so the gaps between strokes are grey, not bare paper (0: none)", section="Strokes",
+            label="Underlayer"),
     Setting("softness", "float", 0.06, hard=(0.005, 0.5), animates=True, node=STROKES_NODE, socket="Softness",
             help="strokes: tone range over which a mark's edge fades in", section="Strokes", label="Softness"),
     Setting("smudge_depth", "float", 0.3, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Smudge Depth",
@@ -278,7 +282,8 @@ PAPER = (
     Setting("passes", "bool", False, flag="--passes",
             help="register every stage pass (charcoal_shade, _enhanced, _grain, _tone) for compositing; off: only the "
             "passes the sheet reads (each pass costs render time)", section="Paper", label="Stage Passes"),
-    Setting("tile", "size", 512, hard=(2, validate.MAX_SIZE), unit="pixels", help="side of the repeating tile"),
+    Setting("tile", "size", 1024, hard=(2, validate.MAX_SIZE), unit="pixels",
+            help="side of the repeating tile (1024: no repeat shows across a frame of that size)"),
     Setting("seed", "int", 0, hard=(0, 2**31 - 1), help="random seed of the relief"),
 )
 

@@ -212,3 +212,28 @@ def test_hatching_turns_with_the_form_near_the_outline(bpy_module, tmp_path):
     # Facing the view: untouched (but for a texel or two the shader compiler rounds otherwise).
     assert share(*rims["middle"]) <= 0.02
     assert min(share(*rims[side]) for side in ("left", "right", "top", "bottom")) >= 0.3
+
+
+def test_the_underlayer_greys_the_gaps_between_the_strokes_in_the_darks(lit_sphere, tmp_path):
+    """Darks are built up, not stencilled: under the strokes a tone is laid where the tone is
+    dark, so the gaps between strokes there are grey rather than bare paper (viewers: "sharp-edged
+    light islands inside the darks"); the lights are left as they were."""
+    from charcoal.charcoal_addon import api
+
+    scene, obj, sun = lit_sphere
+    mat = api.apply([obj], preset="lightly_shaded", light="sun", sun=sun.name, underlayer=0.0)
+    api.configure(mat, stage="enhanced")
+    enhanced = render(tmp_path, "enhanced", scene)
+    api.configure(mat, stage="final")
+    stencilled = render(tmp_path, "no_underlayer", scene)
+    api.configure(mat, underlayer=0.8)
+    built_up = render(tmp_path, "underlayer", scene)
+    inside = _inside_disc(enhanced.shape, shrink=0.95)
+    paper_light = api.settings_of(mat).paper_light
+    darks = inside & (enhanced < 0.3 * paper_light)
+    lights = inside & (enhanced > 0.8 * paper_light)
+    assert darks.sum() > 200 and lights.sum() > 200
+    gaps_before, gaps_after = (stencilled[darks] > 0.7).mean(), (built_up[darks] > 0.7).mean()
+    assert gaps_before > 0.03, gaps_before  # without it the darks have paper between the strokes
+    assert gaps_after < 0.3 * gaps_before, (gaps_before, gaps_after)
+    assert np.array_equal(built_up[lights], stencilled[lights])
