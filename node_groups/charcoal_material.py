@@ -159,7 +159,7 @@ def _table_line(g: Graph, geometry, wobble):
     across = g.math("ABSOLUTE", g.math("SUBTRACT", wavered, TABLE_WAVER / 2, name="Table Line Centred"),
                     name="Table Line Across")
     on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
-    pressure = g.clamp(g.math("MULTIPLY_ADD", wobble, 3.0, -0.4, name="Table Line Pressure"), name="Table Pressure")
+    pressure = g.clamp(g.math("MULTIPLY_ADD", wobble, 1.8, -0.1, name="Table Line Pressure"), name="Table Pressure")
     middle = g.math("ABSOLUTE", g.math("SUBTRACT", side, 0.47, name="Table From Middle"), name="Table Off Middle")
     kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", middle, g.math("MULTIPLY", wobble, 0.15, name="Table End Waver"),
                                                  name="Table End"), -5.0, 2.3, name="Table Line Ends"), name="Table Kept")

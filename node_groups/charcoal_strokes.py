@@ -136,7 +136,11 @@ def strokes_spec():
     # Laid with the side of the stick (the broad field, nested the same way) and soft edged:
     # the lighter the passage, the more chalk strokes. Viewers took chalk laid in the fine
     # field for "posterized specular highlights": islands with the highlight's exact edge.
-    chalk = _mark(g, fields["Blue"], g.math("SUBTRACT", 1.0, light, name="Chalk Tone"),
+    # The strokes' own direction runs through it (the main field, lighter): viewers saw chalk
+    # without it as "blocks of even white speckle with hard edges, no stroke direction".
+    chalk_field = g.math("MAXIMUM", fields["Blue"], g.math("MULTIPLY", main, 0.9, name="Chalk Along Strokes"),
+                         name="Chalk Field")
+    chalk = _mark(g, chalk_field, g.math("SUBTRACT", 1.0, light, name="Chalk Tone"),
                   g.math("MULTIPLY", sharp, 0.25, name="Chalk Sharpness"), "Chalk")
 
     g.output("Strokes", strokes)

@@ -24,19 +24,18 @@ from .graph import Graph
 
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
-LOST = 0.06  # the weight of a contour on the lightest side: faint, not gone
+# The weight of a contour on the lightest side: faint, not gone (viewers, twice: "edges vanish
+# wherever the light hits; a person would have drawn the ellipse").
+LOST = 0.5
 LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretches
-# The restated line: its offset (pixels) and where along the outline it is drawn (the slower
-# noise above this).
-RESTATED_OFFSET, RESTATED_FROM = (5, -4), 0.55
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
 # (below 1, so even the fullest chalk breaks on the tooth: viewers took solid chalk for
 # "posterized specular highlights").
-CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.85, 0.8, 0.75
+CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.6, 0.8, 0.8
 # How much of a line the tooth breaks: at 0.8 viewers saw "a chain of even dots"; the pressure
 # along the line now breaks it, the tooth only roughens it.
-LINE_TOOTH = 0.45
+LINE_TOOTH = 0.3  # 0.45: faint lines "dissolve into dotted noise rather than a dragged line"
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -137,18 +136,15 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
     other = g.math("ABSOLUTE", g.math("MULTIPLY_ADD", slow, 2.0, -1.0, name="Wobble Centred"), name="Wobble Folded")
     fades = {"pressed": g.math("MULTIPLY_ADD", other, 0.65, 0.35, name="Pressure"),
              "eased": g.math("SUBTRACT", 1.0, other, name="Eased"), "up": slow,
-             "down": g.math("SUBTRACT", 1.0, slow, name="Fade Down"),
-             # Over the long stretches where the slower noise is high (about a third of the line).
-             "restated": clamp01(g, g.math("MULTIPLY_ADD", stretch, 4.0, -4.0 * RESTATED_FROM, name="Restated Gain"),
-                                 "Restated")}
+             "down": g.math("SUBTRACT", 1.0, slow, name="Fade Down")}
     lightness = None
     # (dx, dy, share, how the slow noise fades it): the hand's tries at the line, each heavier in
     # some places and lighter or gone in others, so the weight changes along the line.
     # Spread over 2-4 pixels and off the exact silhouette here and there: not a traced hairline.
-    # The last is the line restated: drawn again a few pixels off, in stretches, lighter (a
-    # searching line, not one traced edge; viewers: "exact geometric silhouettes").
+    # (A fifth pass 6 px off, a "restated" line, was read by two viewers as "a thin, clean traced
+    # edge apart from the mass" and "a stray hairline": not kept.)
     for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.75, "pressed"), (1, 1, 0.55, "eased"), (2, -2, 0.5, "up"),
-                                               (-2, 2, 0.5, "down"), (*RESTATED_OFFSET, 0.6, "restated"))):
+                                               (-2, 2, 0.5, "down"))):
         # The fade comes first: a node takes its first input's domain, and a shifted copy's
         # domain would leave a black band along the frame's border.
         copy = edge if i == 0 else g.add("CompositorNodeTranslate", f"Edge Copy {i}", {}, "Offset copy", Image=edge,

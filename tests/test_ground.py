@@ -211,8 +211,9 @@ def test_the_table_line_is_drawn_behind_the_figure_and_lost_towards_the_sides(bp
     assert 20 < row < centre[1] + radius  # behind the figure's foot, in the picture
     left = line[:, 32:int(centre[0] - radius - 2)]  # between the sheet's side and the sphere
     assert left.shape[1] > 8
-    assert left[row - 4:row + 5].any(axis=0).mean() > 0.6  # drawn along the edge's row
-    assert not left[:row - 6].any() and not left[row + 7:].any()  # and nowhere else
+    # Drawn along the edge's row (give or take its bow and waver, a few pixels), and nowhere else.
+    assert left[row - 9:row + 10].any(axis=0).mean() > 0.6
+    assert not left[:row - 13].any() and not left[row + 14:].any()
     assert line[sphere].mean() < 0.01  # hidden by the figure in front
     assert not line[:, :8].any() and not line[:, -8:].any()  # lost towards the sides
     camera.location, camera.rotation_euler = (0.0, 0.0, 10.0), (0.0, 0.0, 0.0)

@@ -39,7 +39,7 @@ GROUND_TONES = ((0.0, 0.05), (0.3, 0.05), (0.36, 0.3), (0.62, 0.3), (0.68, 1.0),
 GROUND_STROKE_ANGLE = 20.0  # degrees from the picture's horizontal
 GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
-TABLE_MARGIN, TABLE_LINE_PX = 0.35, 1.6
+TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.2
 TABLE_LINE = 0.85  # its darkness by default
 CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
 
