@@ -50,6 +50,7 @@ AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone"
 # (0 on the background and on a ground, which has no contour). One pass instead of Blender's
 # Normal and Z passes, which cost more render time.
 CONTOUR_AOV = "charcoal_contour"
+REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
 def _shading_normal(g: Graph, geometry):
@@ -159,10 +160,14 @@ def _table_line(g: Graph, geometry, wobble):
     across = g.math("ABSOLUTE", g.math("SUBTRACT", wavered, TABLE_WAVER / 2, name="Table Line Centred"),
                     name="Table Line Across")
     on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
-    pressure = g.clamp(g.math("MULTIPLY_ADD", wobble, 1.8, -0.1, name="Table Line Pressure"), name="Table Pressure")
-    middle = g.math("ABSOLUTE", g.math("SUBTRACT", side, 0.47, name="Table From Middle"), name="Table Off Middle")
-    kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", middle, g.math("MULTIPLY", wobble, 0.15, name="Table End Waver"),
-                                                 name="Table End"), -5.0, 2.3, name="Table Line Ends"), name="Table Kept")
+    # Pressed harder and lighter along its length (a slow swell), and by the jitter's strokes.
+    swell = g.math("MULTIPLY_ADD", g.math("SINE", g.math("MULTIPLY_ADD", side, 11.0, 2.0, name="Table Swell Phase"),
+                                          name="Table Swell Wave"), 0.3, 0.7, name="Table Swell")
+    pressure = g.math("MULTIPLY", g.clamp(g.math("MULTIPLY_ADD", wobble, 1.8, -0.1, name="Table Line Pressure"),
+                                          name="Table Pressure"), swell, name="Table Pressed")
+    # Off the sheet on the left; lifted raggedly before the right edge.
+    kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", side, g.math("MULTIPLY", wobble, 0.08, name="Table End Waver"),
+                                                 name="Table End"), -9.0, 8.6, name="Table Line End"), name="Table Kept")
     darkness = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", on_line, pressure, name="Table Line Pressed"),
                                          kept, name="Table Line Drawn"), 0.0, name=TABLE_NODE, label="Table line weight")
     return g.math("SUBTRACT", 1.0, darkness, name="Table Line Lightness")
@@ -253,7 +258,7 @@ def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = Fals
     near, far = (g.add("ShaderNodeTexImage", name, {"interpolation": "Closest", "extension": "REPEAT"}, name,
                        Vector=at) for name, at in zip(STROKE_IMAGE_NODES[:2], (near_at, far_at)))
     regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
-                    Vector=position, Scale=1.0 / 70.0, Detail=0.0)
+                    Vector=position, Scale=1.0 / REGION_PIXELS, Detail=0.0)
     return g.add("ShaderNodeGroup", STROKES_NODE, {"node_tree": Ref("node_group", STROKES)},
                  Near=near["Color"], Far=far["Color"], **{
                      "Enhanced Shade": enhance["Enhanced Shade"], "Near Rubbed": near["Alpha"],

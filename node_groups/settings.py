@@ -138,7 +138,7 @@ PRESETS = {
                                      smudge=0.0, underlayer=0.0),
     "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.7, hatching=0.4, smudge=0.25),  # missile, pig
     # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus).
-    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=1.0, underlayer=0.75),
+    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=1.0, underlayer=0.45),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).
     # Its lights' edge made ragged by the tone jitter (a hard iso-line of the shade read as

@@ -140,11 +140,13 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
     lightness = None
     # (dx, dy, share, how the slow noise fades it): the hand's tries at the line, each heavier in
     # some places and lighter or gone in others, so the weight changes along the line.
-    # Spread over 2-4 pixels and off the exact silhouette here and there: not a traced hairline.
+    # Spread over 2-3 pixels and off the exact silhouette here and there: not a traced hairline.
     # (A fifth pass 6 px off, a "restated" line, was read by two viewers as "a thin, clean traced
     # edge apart from the mass" and "a stray hairline": not kept.)
-    for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.75, "pressed"), (1, 1, 0.55, "eased"), (2, -2, 0.5, "up"),
-                                               (-2, 2, 0.5, "down"))):
+    # Offsets of a pixel (at 2, the copies read as "doubled, ghosted edges" once the lit side's
+    # line was drawn).
+    for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.75, "pressed"), (1, 1, 0.55, "eased"), (1, -1, 0.5, "up"),
+                                               (-1, 1, 0.5, "down"))):
         # The fade comes first: a node takes its first input's domain, and a shifted copy's
         # domain would leave a black band along the frame's border.
         copy = edge if i == 0 else g.add("CompositorNodeTranslate", f"Edge Copy {i}", {}, "Offset copy", Image=edge,

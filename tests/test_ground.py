@@ -174,10 +174,10 @@ def test_a_foreign_object_with_the_grounds_name_is_left_alone(bpy_module):
             set(bpy_module.data.materials.keys())) == before
 
 
-def test_the_table_line_is_drawn_behind_the_figure_and_lost_towards_the_sides(bpy_module, tmp_path):
+def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     """Seen from the side, the ground draws the table's back edge: a line across the picture
-    just behind the figure, at the row where that edge projects, hidden by the figure, lost
-    towards the sheet's sides; none from above, and none at table_line 0."""
+    just behind the figure, at the row where that edge projects, hidden by the figure, lifted
+    before the sheet's right edge; none from above, and none at table_line 0."""
     from bpy_extras.object_utils import world_to_camera_view
     from mathutils import Vector
 
@@ -215,7 +215,7 @@ def test_the_table_line_is_drawn_behind_the_figure_and_lost_towards_the_sides(bp
     assert left[row - 9:row + 10].any(axis=0).mean() > 0.6
     assert not left[:row - 13].any() and not left[row + 14:].any()
     assert line[sphere].mean() < 0.01  # hidden by the figure in front
-    assert not line[:, :8].any() and not line[:, -8:].any()  # lost towards the sides
+    assert not line[:, -8:].any()  # lifted before the sheet's right edge (it runs off on the left)
     camera.location, camera.rotation_euler = (0.0, 0.0, 10.0), (0.0, 0.0, 0.0)
     bpy_module.context.view_layer.update()
     assert api.settings_of(api.add_ground(scene=scene, table_line=1.0)).table_line == 0.0  # from above: none

@@ -234,7 +234,7 @@ def test_the_shadow_sides_contour_is_lost_in_stretches(bpy_module, tmp_path):
     arcs = []
     for cx, cy in centres:
         r, angle = np.hypot(x - cx, y - cy), np.degrees(np.arctan2(y - cy, x - cx))
-        ring = (r > 1.0 + 0.5 * ortho / size) & (r < 1.0 + 3 * ortho / size)
+        ring = (r > 1.0 + 0.5 * ortho / size) & (r < 1.0 + 2.5 * ortho / size)
         # The shadow side (-60 .. 60 degrees about +x) in 6-degree arcs of the outline (~4 px).
         arcs += [line[ring & (angle >= a) & (angle < a + 6)].mean() for a in range(-60, 60, 6)]
     arcs = np.array(arcs)

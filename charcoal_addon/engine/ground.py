@@ -35,11 +35,13 @@ SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any 
 # The ground's operator: open ground (2/3 of the light or more) is bare paper; the cast or the
 # contact shadow alone (contact / (1 + contact) of the light: 1/2 at contact 1) a mid-dark 0.3;
 # both, where they meet, the darkest.
-GROUND_TONES = ((0.0, 0.05), (0.3, 0.05), (0.36, 0.3), (0.62, 0.3), (0.68, 1.0), (1.0, 1.0))
+# Narrow steps: a soft penumbra over a wide step was drawn as sparse marks (part of what viewers
+# called "an airbrush-style dot spray" at a shadow's end; the rest is the soft lamps' sampling noise).
+GROUND_TONES = ((0.0, 0.05), (0.32, 0.05), (0.35, 0.3), (0.635, 0.3), (0.655, 1.0), (1.0, 1.0))
 GROUND_STROKE_ANGLE = 20.0  # degrees from the picture's horizontal
 GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
-TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.2
+TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 TABLE_LINE = 0.85  # its darkness by default
 CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
 
