@@ -153,7 +153,10 @@ def _table_line(g: Graph, geometry, wobble):
     # ruled; it is lost towards the sheet's sides, a little sooner on the right.
     side = g.add("ShaderNodeSeparateXYZ", "Table Frame Position", Vector=g.add(
         "ShaderNodeTexCoord", "Table Frame Coordinate")["Window"])["X"]
-    bow = g.math("MULTIPLY", g.math("SINE", g.math("MULTIPLY_ADD", side, 5.0, 0.7, name="Table Bow Phase"),
+    # Its phases also follow where the line lies on the ground, so each scene's line differs (a
+    # viewer shown six pictures saw "the same template line in every one").
+    placed = g.math("MULTIPLY", g.math("ADD", at["X"], at["Y"], name="Table Place"), 0.9, name="Table Place Phase")
+    bow = g.math("MULTIPLY", g.math("SINE", g.math("MULTIPLY_ADD", side, 5.0, placed, name="Table Bow Phase"),
                                     name="Table Bow Wave"), TABLE_BOW, name="Table Bow")
     wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, g.math("ADD", offset, bow, name="Table Line Bowed"),
                      name="Table Line Wavers")
@@ -161,13 +164,17 @@ def _table_line(g: Graph, geometry, wobble):
                     name="Table Line Across")
     on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
     # Pressed harder and lighter along its length (a slow swell), and by the jitter's strokes.
-    swell = g.math("MULTIPLY_ADD", g.math("SINE", g.math("MULTIPLY_ADD", side, 11.0, 2.0, name="Table Swell Phase"),
-                                          name="Table Swell Wave"), 0.3, 0.7, name="Table Swell")
+    swell = g.math("MULTIPLY_ADD", g.math("SINE", g.math("MULTIPLY_ADD", side, 11.0, g.math(
+        "MULTIPLY", placed, 2.0, name="Table Swell Place"), name="Table Swell Phase"), name="Table Swell Wave"),
+        0.3, 0.7, name="Table Swell")
     pressure = g.math("MULTIPLY", g.clamp(g.math("MULTIPLY_ADD", wobble, 1.8, -0.1, name="Table Line Pressure"),
                                           name="Table Pressure"), swell, name="Table Pressed")
     # Off the sheet on the left; lifted raggedly before the right edge.
-    kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", side, g.math("MULTIPLY", wobble, 0.08, name="Table End Waver"),
-                                                 name="Table End"), -9.0, 8.6, name="Table Line End"), name="Table Kept")
+    end = g.math("MULTIPLY_ADD", g.math("SINE", g.math("MULTIPLY", placed, 1.7, name="Table End Place"),
+                                        name="Table End Wave"), 0.04, g.math("MULTIPLY", wobble, 0.08,
+                                                                            name="Table End Waver"), name="Table End Shift")
+    kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", side, end, name="Table End"), -9.0, 8.6, name="Table Line End"),
+                   name="Table Kept")
     darkness = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", on_line, pressure, name="Table Line Pressed"),
                                          kept, name="Table Line Drawn"), 0.0, name=TABLE_NODE, label="Table line weight")
     return g.math("SUBTRACT", 1.0, darkness, name="Table Line Lightness")

@@ -127,8 +127,12 @@ def strokes_spec():
                           name="Rubbed Value")
     # What smudging multiplies by: the enhanced shade (the paper's smudge), compressed so the
     # strokes stay visible through it and bare paper stays bare.
-    smudge_shade = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("SUBTRACT", 1.0, tone, name="Tone Darkness"),
-                                                  smudge_depth, name="Smudge Darkening"), name="Smudge Shade")
+    # Rubbed by a finger along the strokes: the darkening follows the rubbed field (mean 1), so the
+    # multiply is streaked, not the smooth gradient viewers called "airbrush under a grain filter".
+    streaks = g.math("MULTIPLY_ADD", rubbed_field, 1.4, 0.3, name="Smudge Streaks")
+    smudge_shade = _unit(g, "SUBTRACT", 1.0, g.math("MULTIPLY", g.math("MULTIPLY", g.math(
+        "SUBTRACT", 1.0, tone, name="Tone Darkness"), smudge_depth, name="Smudge Darkening"), streaks,
+        name="Streaked Darkening"), name="Smudge Shade")
 
     # White chalk (on toned paper) where the shade is above the paper light: 0 at it, 1 at full light.
     light = _unit(g, "DIVIDE", g.math("SUBTRACT", enhanced, paper_light, name="Above Paper Light"),

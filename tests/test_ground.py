@@ -157,7 +157,9 @@ def test_cast_shadows_with_scene_lights_are_drawn_in_strokes(bpy_module, tmp_pat
     lit = top & (miss > 0.6)
     assert shadowed.sum() > 40 and lit.sum() > 400
     assert drawn[lit].mean() - drawn[shadowed].mean() > 0.25
-    assert drawn[shadowed].std() > 0.08  # strokes, not a flat rendered shadow
+    # Strokes, not a flat rendered shadow (whose spread is the render's noise, about 0.01; the
+    # underlayer greys the gaps between the strokes, so less than the 0.1 of bare gaps).
+    assert drawn[shadowed].std() > 0.06
 
 
 def test_a_foreign_object_with_the_grounds_name_is_left_alone(bpy_module):

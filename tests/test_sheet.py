@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 from charcoal.textures import PAPER_COLOURS, PAPER_TYPES, SheetSpec, build_bank, sheet_relief, sheet_tooth
+from charcoal.textures.sheet import sheet_height
 from charcoal.textures.bank import spec_from_dict
 
 
@@ -22,11 +23,16 @@ def test_tooth_is_uniform_float32_and_tiles(kind):
 
 
 def test_relief_and_tooth_are_one_sheet():
-    # The relief is the tooth's emboss: its derivative along the light follows the tooth's.
-    tooth, relief = sheet_tooth(128, 128, "medium"), sheet_relief(128, 128, "medium", light_angle=0.0)
-    slope = np.roll(tooth, -1, axis=1) - np.roll(tooth, 1, axis=1)
+    # The relief is the height's emboss: its derivative along the light follows the height's.
+    field, relief = sheet_height(128, 128, "medium"), sheet_relief(128, 128, "medium", light_angle=0.0)
+    slope = np.roll(field, -1, axis=1) - np.roll(field, 1, axis=1)
     assert np.corrcoef(slope.ravel(), relief.ravel())[0, 1] > 0.5
     assert relief.dtype == np.float32 and 0.0 <= relief.min() and relief.max() <= 1.0
+    # And the tooth catches charcoal where the relief shows the grain in shadow (its light's side
+    # away), so the marks show the paper's own pattern; still uniform in (0, 1) for the deposit.
+    tooth = sheet_tooth(128, 128, "medium", light_angle=0.0)
+    assert np.corrcoef(tooth.ravel(), relief.ravel())[0, 1] < -0.5
+    assert abs(np.histogram(tooth, bins=10, range=(0, 1))[0] / tooth.size - 0.1).max() < 0.01
 
 
 def _feature_size(image):
@@ -36,7 +42,11 @@ def _feature_size(image):
 
 
 def test_paper_types_differ_as_real_papers():
-    sizes = {k: _feature_size(sheet_tooth(256, 256, k)) for k in PAPER_TYPES}
+    def grain(kind):  # the height as uniform ranks (the tooth before it leans to the relief's slope)
+        field = sheet_height(256, 256, kind)
+        return np.argsort(np.argsort(field, axis=None)).reshape(field.shape) / field.size
+
+    sizes = {k: _feature_size(grain(k)) for k in PAPER_TYPES}
     assert sizes["smooth"] <= sizes["medium"] < sizes["rough"]  # charcoal paper: a coarser tooth
     assert 1 <= sizes["smooth"] and sizes["medium"] <= 3  # fine tooth, 1-3 pixels
     laid = sheet_tooth(256, 256, "laid")

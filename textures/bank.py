@@ -29,7 +29,7 @@ from .strokes import check_stroke_params, strokes
 __all__ = ["CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "ensure_texture", "spec_from_dict"]
 
 MANIFEST = "bank.json"
-FORMAT_VERSION = 2  # bump when generation changes, so old caches are rebuilt
+FORMAT_VERSION = 3  # bump when generation changes, so old caches are rebuilt (3: the tooth follows the relief)
 
 
 @dataclass(frozen=True)

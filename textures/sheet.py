@@ -82,6 +82,9 @@ def _check(width, height, kind, coarseness, seed) -> tuple:
     return width, height, spec, coarseness, validate.seed(seed)
 
 
+TOOTH_SLOPE = 1.5  # the slope's weight in the tooth, against the height's 1
+
+
 def sheet_height(width: int, height: int, kind: str = "medium", coarseness=None, seed: int = 0) -> np.ndarray:
     """The paper's height field (float64, zero mean, unit variance), tiling in both axes.
 
@@ -103,12 +106,18 @@ def sheet_height(width: int, height: int, kind: str = "medium", coarseness=None,
     return field / (field.std() or 1.0)
 
 
-def sheet_tooth(width: int = 512, height: int = 512, kind: str = "medium", coarseness=None, seed: int = 0):
-    """The tooth: the height field equalised to uniform values in (0, 1), float32.
+def sheet_tooth(width: int = 512, height: int = 512, kind: str = "medium", coarseness=None, seed: int = 0,
+                light_angle: float = 135.0):
+    """The tooth: the height field, plus the slope that faces away from the relief's light, equalised
+    to uniform values in (0, 1), float32.
 
     Uniform heights make the compositor's deposit h^((1 - d) / d) average exactly d: the
-    drawing's tones survive while light passages touch only the peaks."""
-    return _equalised(sheet_height(width, height, kind, coarseness, seed))
+    drawing's tones survive while light passages touch only the peaks. The slope term puts the
+    charcoal on the side of each grain that the relief shows in shadow, so the marks show the
+    paper's own pattern (a viewer measured the marks' fine texture uncorrelated with the paper's)."""
+    field = sheet_height(width, height, kind, coarseness, seed)
+    shadowed = 0.5 - sheet_relief(width, height, kind, coarseness, light_angle, seed).astype(np.float64)
+    return _equalised(field / (field.std() or 1.0) + TOOTH_SLOPE * shadowed / (shadowed.std() or 1.0))
 
 
 def _equalised(field) -> np.ndarray:
@@ -181,5 +190,5 @@ class SheetSpec:
         if self.layer == "wobble":
             return sheet_wobble(self.width, self.height, self.seed)
         if self.layer == "height":
-            return sheet_tooth(self.width, self.height, self.paper_type, self.coarseness, self.seed)
+            return sheet_tooth(self.width, self.height, self.paper_type, self.coarseness, self.seed, self.light_angle)
         return sheet_relief(self.width, self.height, self.paper_type, self.coarseness, self.light_angle, self.seed)
