@@ -4,8 +4,9 @@ A figure floating on white reads as a render. The ground is a large plane at the
 lowest point with a Charcoal material in light 'shadow' (node_groups/charcoal_material.py):
 where the light reaches it, it is bare paper; in the figures' cast shadow and their contact
 shadow it goes through the same tone -> strokes path as the figures, with their style.
-Nothing else of the ground is drawn: it writes no contour pass, so the sheet draws no line on
-it, and its border and horizon do not show.
+Nothing else of the ground is drawn but the table line (the table's back edge behind the
+figures, drawn by its material: `table_edge`): it writes no contour pass, so the sheet draws no
+line on it, and its border and horizon do not show.
 
 The contact shadow is the shadow of a soft overhead Sun ("Charcoal Contact Light"): it pools
 under each figure, darkest where the figure meets the ground, and works with any camera
@@ -24,8 +25,8 @@ import bpy
 from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Matrix, Vector
 
-from .camera import frame_size as camera_frame
 from ...node_groups.charcoal_material import CONTACT_LIGHT, KEY_LIGHT_VIEW
+from .camera import frame_size as camera_frame
 from .messages import CharcoalError
 
 GROUND_NAME = "Charcoal Ground"
