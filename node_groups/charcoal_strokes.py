@@ -7,7 +7,8 @@ darker tones only add marks and a moving light redraws almost nothing.
 
     tone      = clamp(C(N.L) / paper light)          above `Paper Light`: bare paper
     mark      = smoothstep(tone - soft, tone + soft, threshold)
-    strokes   = max(main direction, cross-hatching in the darks, broad side-of-stick strokes)
+    strokes   = max(main direction, cross-hatching in the darks, broad side-of-stick strokes,
+                    an underlayer where the tone is dark)
     value     = 1 - marks x (1 - darkest)            matte darks, never pure black
     rubbed    = the same from the blurred field      smudged passages keep their strokes
 
@@ -24,9 +25,7 @@ from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
 STROKES_VERSION = 5  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
-# Following Form; 5: an underlayer in the darks
-
-
+# Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes
 UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
 
 
