@@ -115,9 +115,10 @@ def sheet_tooth(width: int = 512, height: int = 512, kind: str = "medium", coars
     drawing's tones survive while light passages touch only the peaks. The slope term puts the
     charcoal on the side of each grain that the relief shows in shadow, so the marks show the
     paper's own pattern (a viewer measured the marks' fine texture uncorrelated with the paper's)."""
-    field = sheet_height(width, height, kind, coarseness, seed)
-    shadowed = 0.5 - sheet_relief(width, height, kind, coarseness, light_angle, seed).astype(np.float64)
-    return _equalised(field / (field.std() or 1.0) + TOOTH_SLOPE * shadowed / (shadowed.std() or 1.0))
+    light_angle = validate.number("light_angle", light_angle, -360.0, 360.0)
+    field = sheet_height(width, height, kind, coarseness, seed)  # unit variance already
+    shadowed = 0.5 - _emboss(field, light_angle).astype(np.float64)
+    return _equalised(field + TOOTH_SLOPE * shadowed / (shadowed.std() or 1.0))
 
 
 def _equalised(field) -> np.ndarray:
@@ -140,7 +141,11 @@ def sheet_relief(width: int = 512, height: int = 512, kind: str = "medium", coar
                  seed: int = 0) -> np.ndarray:
     """The embossed height in [0, 1] (0.5 flat), float32: the paper's relief at full depth."""
     light_angle = validate.number("light_angle", light_angle, -360.0, 360.0)
-    field = sheet_height(width, height, kind, coarseness, seed)
+    return _emboss(sheet_height(width, height, kind, coarseness, seed), light_angle)
+
+
+def _emboss(field, light_angle: float) -> np.ndarray:
+    """The height field's derivative along the light, scaled into [0, 1] (0.5 flat), float32."""
     spectrum = np.fft.rfft2(field)
     fy = np.fft.fftfreq(field.shape[0])[:, None]
     fx = np.fft.rfftfreq(field.shape[1])[None, :]
