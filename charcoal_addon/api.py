@@ -229,7 +229,9 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
 def add_paper(scene=None, **changes):
     """Put the paper on the scene's frame (the compositor), or change it; returns its settings.
 
-    changes: strength (0..1), coarseness (pixels), light_angle (degrees), depth (0..1), tile.
+    changes: strength (0..1), coarseness (pixels), light_angle (degrees), depth (0..1), tile,
+    seed (which sheet; by default the file's own, from its name, so each drawing has its own
+    sheet and the same file always gets the same one).
     """
     scene = _scene(scene)
     current = charcoal_paper.read_settings(scene) or PaperSettings()
@@ -240,6 +242,8 @@ def add_paper(scene=None, **changes):
         settings = current.updated(**changes)
     except ValueError as error:
         raise CharcoalError(str(error)) from None
+    if settings.seed is None:  # a new sheet: the file's own, kept from now on
+        settings = settings.updated(seed=charcoal_paper.own_seed())
     originals.record_compositor(scene)  # remove_paper() takes away a compositor the paper brought
     charcoal_paper.add(scene, settings)
     return settings

@@ -10,7 +10,7 @@ darker tones only add marks and a moving light redraws almost nothing.
     strokes   = max(main direction, cross-hatching in the darks, broad side-of-stick strokes,
                     an underlayer where the tone is dark)
     value     = 1 - marks x (1 - darkest)            matte darks, never pure black
-    rubbed    = the same from the blurred field      smudged passages keep their strokes
+    rubbed    = the tone, streaked by the blurred field   smudged passages keep their strokes
 
 The texture is sampled at two octaves of the surface position ("Near", "Far", blended by
 `Octave Blend`, as infinite-zoom textures do) so strokes keep their width on screen while they
@@ -24,9 +24,12 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 5  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
-# Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes
+STROKES_VERSION = 6  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
+# Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes; 6: the rub a soft
+# ramp (no blobs), chalk gathered in the brightest part
 UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
+RUB_SPREAD = 1.5  # how far the rubbed field's streaks spread the rubbed tone about its mean
+CHALK_BROAD = 0.6  # the broad strokes' share of the chalk
 
 
 def _unit(g: Graph, operation: str, a, b, c=None, name: str = "", label: str = ""):
@@ -107,8 +110,11 @@ def strokes_spec():
                   underlayer, name="Underlayer")
     marks = g.math("MAXIMUM", marks, under, name="Marks On Underlayer")
 
-    # Rubbed: the blurred field with a wide ramp gives mid greys, and the strokes stay on top.
-    rubbed_marks = _mark(g, rubbed_field, tone, 5.0, "Rubbed Marks")
+    # Rubbed: the tone, 1 - t on average, streaked by the blurred field (k (field - t) + 1 - t, 0 at
+    # bare paper): charcoal dragged along the strokes, and the strokes stay on top. (A steep ramp
+    # of the blurred field, as before, cut it into blobs: "camouflage", "flame-shaped patches".)
+    rubbed_marks = _unit(g, "MULTIPLY_ADD", g.math("SUBTRACT", rubbed_field, tone, name="Rubbed Over Tone"), RUB_SPREAD,
+                         g.math("SUBTRACT", 1.0, tone, name="Rubbed Mean"), name="Rubbed Marks")
     rubbed = g.math("MAXIMUM", g.math("MULTIPLY", marks, 0.8, name="Strokes Under Rub"),
                     g.math("MULTIPLY", rubbed_marks, 0.85, name="Rub Amount"), name="Rubbed")
 
@@ -141,9 +147,13 @@ def strokes_spec():
     # field for "posterized specular highlights": islands with the highlight's exact edge.
     # The strokes' own direction runs through it (the main field, lighter): viewers saw chalk
     # without it as "blocks of even white speckle with hard edges, no stroke direction".
-    chalk_field = g.math("MAXIMUM", fields["Blue"], g.math("MULTIPLY", main, 0.9, name="Chalk Along Strokes"),
-                         name="Chalk Field")
-    chalk = _mark(g, chalk_field, g.math("SUBTRACT", 1.0, light, name="Chalk Tone"),
+    # The broad strokes weigh less and the light is squared: chalk gathers in the brightest part
+    # as hatched strokes, thinning out towards the half lights (full broad strokes over the whole
+    # light side read as "crisp white patches shaped like glossy reflections").
+    chalk_field = g.math("MAXIMUM", g.math("MULTIPLY", fields["Blue"], CHALK_BROAD, name="Chalk Broad"),
+                         g.math("MULTIPLY", main, 0.9, name="Chalk Along Strokes"), name="Chalk Field")
+    chalk = _mark(g, chalk_field, g.math("SUBTRACT", 1.0, g.math("MULTIPLY", light, light, name="Chalk Gathered"),
+                                         name="Chalk Tone"),
                   g.math("MULTIPLY", sharp, 0.25, name="Chalk Sharpness"), "Chalk")
 
     g.output("Strokes", strokes)

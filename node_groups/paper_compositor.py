@@ -22,7 +22,7 @@ from .settings_table import PAPER, PAPER_NODE, socket_options, table_fields
 from .sheet_compositor import TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE, build_sheet, tiled
 
 PAPER_GROUP = "Charcoal Paper"
-PAPER_VERSION = 12  # 12: lit lines drawn (LOST 0.5), passes 1 px off, less broken by the tooth, drier chalk; 11: chalk always broken by the tooth, lines lost in stretches and of varying width; 10: relief faded under charcoal; 9: contour from the material's pass, line pressure, drier chalk; 8: no contour on grounds or the background side; 2: Depth default from the table; 3: the sheet (tooth, colour, chalk); 4: Chalk Amount; 5: lines on the tooth; 6: line tooth 0.8; 7: tiles on the frame domain
+PAPER_VERSION = 13  # 13: heavy charcoal fills the tooth; 12: lit lines drawn (LOST 0.5), passes 1 px off, less broken by the tooth, drier chalk; 11: chalk always broken by the tooth, lines lost in stretches and of varying width; 10: relief faded under charcoal; 9: contour from the material's pass, line pressure, drier chalk; 8: no contour on grounds or the background side; 2: Depth default from the table; 3: the sheet (tooth, colour, chalk); 4: Chalk Amount; 5: lines on the tooth; 6: line tooth 0.8; 7: tiles on the frame domain
 PAPER_IMAGE_NODE = "Paper"
 
 
@@ -55,7 +55,8 @@ class PaperSettings:
     def resolved(self, name: str):
         """A setting's value in effect: coarseness, depth and tooth fall back to the paper type's."""
         fallback = {"coarseness": lambda: self.feature_size, "depth": lambda: self.relief_depth,
-                    "tooth": lambda: self.tooth_share, "chalk": lambda: self.chalk_amount}
+                    "tooth": lambda: self.tooth_share, "chalk": lambda: self.chalk_amount,
+                    "seed": lambda: self.sheet_seed}
         value = getattr(self, name)
         return fallback[name]() if value is None and name in fallback else value
 
@@ -81,20 +82,25 @@ class PaperSettings:
         return paper_type(self.paper_type).tooth if self.tooth is None else self.tooth
 
     @property
+    def sheet_seed(self) -> int:
+        """The seed in effect (none yet: 0; `api.add_paper` fixes a scene's own when it adds the paper)."""
+        return 0 if self.seed is None else self.seed
+
+    @property
     def feature_size(self) -> float:
         return self.texture_spec().coarseness
 
     def texture_spec(self) -> SheetSpec:
         """The relief tile at full range (depth 1): the group scales it by `depth`."""
-        return SheetSpec(self.paper_type, "relief", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+        return SheetSpec(self.paper_type, "relief", self.coarseness, self.light_angle, self.tile, self.tile, self.sheet_seed)
 
     def tooth_spec(self) -> SheetSpec:
         """The tooth (height) tile of the same sheet."""
-        return SheetSpec(self.paper_type, "height", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+        return SheetSpec(self.paper_type, "height", self.coarseness, self.light_angle, self.tile, self.tile, self.sheet_seed)
 
     def image_specs(self) -> dict:
         """Group image node name -> texture spec."""
-        wobble = SheetSpec(self.paper_type, "wobble", self.coarseness, self.light_angle, self.tile, self.tile, self.seed)
+        wobble = SheetSpec(self.paper_type, "wobble", self.coarseness, self.light_angle, self.tile, self.tile, self.sheet_seed)
         specs = {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec()}
         return {**specs, WOBBLE_IMAGE_NODE: wobble} if self.edges else specs
 

@@ -88,7 +88,7 @@ class Setting:
     def check(self, value):
         """`value` validated and normalised; ValueError naming the setting otherwise."""
         kind, name = self.kind, self.name
-        if value is None and self.default is None and kind == "float":
+        if value is None and self.default is None and kind in ("float", "int"):
             return None  # "not set": the owner's own value (e.g. the paper type's depth)
         if kind == "bool":
             if not isinstance(value, bool):
@@ -284,7 +284,9 @@ PAPER = (
             "passes the sheet reads (each pass costs render time)", section="Paper", label="Stage Passes"),
     Setting("tile", "size", 1024, hard=(2, validate.MAX_SIZE), unit="pixels",
             help="side of the repeating tile (1024: no repeat shows across a frame of that size)"),
-    Setting("seed", "int", 0, hard=(0, 2**31 - 1), help="random seed of the relief"),
+    Setting("seed", "int", None, hard=(0, 2**31 - 1), flag="--paper-seed",
+            help="which sheet: the random seed of its tooth and relief (none: the file's own, from its name, fixed when "
+            "the paper is added, so every drawing gets its own sheet)", section="Paper", label="Sheet"),
 )
 
 

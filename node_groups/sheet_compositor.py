@@ -4,7 +4,7 @@ Per pixel of the rendered frame, in display values (the 'Standard' view transfor
 
     d      = 1 - luminance                      darkness of the drawing
     dep    = h ^ ((1 - d) / d)                  h: the tooth, uniform in (0, 1)
-    d_eff  = d + tooth x (dep - d)              charcoal where it is caught
+    d_eff  = d + tooth x (1 - 0.6 d) x (dep - d)  charcoal where it is caught (pressed: filled)
     c_eff  = c + tooth x (h ^ ((1 - c) / c) - c)  c: the material's charcoal_chalk AOV
     sheet  = colour x bump x (1 - d_eff), then mixed towards white by c_eff
     out    = mix(frame, sheet, strength)
@@ -36,6 +36,7 @@ CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.6, 0.8, 0.8
 # How much of a line the tooth breaks: at 0.8 viewers saw "a chain of even dots"; the pressure
 # along the line now breaks it, the tooth only roughens it.
 LINE_TOOTH = 0.3  # 0.45: faint lines "dissolve into dotted noise rather than a dragged line"
+FILLED = 0.6  # how much of the tooth the heaviest charcoal fills (tooth share x (1 - FILLED x darkness))
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -183,7 +184,12 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     relief_grey = g.math("ADD", on_frame, relief_grey, name="Relief On Frame")
     display = linear_to_srgb(g, clamp01(g, luminance, "Clamp Luminance"), "Frame")
     darkness = g.math("SUBTRACT", 1.0, display, name="Darkness")
-    charcoal = caught(g, darkness, height, tooth, "Charcoal")
+    # Pressed hard, charcoal fills the tooth: the darker the passage, the less of it the tooth
+    # breaks up, so the strokes' own direction shows in the darks (viewers saw the darks as "a
+    # uniform, directionless speckle fill").
+    pressed = g.math("MULTIPLY", tooth, g.math("MULTIPLY_ADD", darkness, -FILLED, 1.0, name="Tooth Left"),
+                     name="Tooth Where Pressed")
+    charcoal = caught(g, darkness, height, pressed, "Charcoal")
     chalk_wanted = g.math("MINIMUM", g.math("MULTIPLY", clamp01(g, chalk, "Clamp Chalk"), chalk_amount,
                                             name="Chalk Asked"), CHALK_MOST, name="Chalk Wanted")
     # Chalk is drier than charcoal: it sits on the peaks (a larger tooth share) and never covers

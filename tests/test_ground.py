@@ -158,8 +158,9 @@ def test_cast_shadows_with_scene_lights_are_drawn_in_strokes(bpy_module, tmp_pat
     assert shadowed.sum() > 40 and lit.sum() > 400
     assert drawn[lit].mean() - drawn[shadowed].mean() > 0.25
     # Strokes, not a flat rendered shadow (whose spread is the render's noise, about 0.01; the
-    # underlayer greys the gaps between the strokes, so less than the 0.1 of bare gaps).
-    assert drawn[shadowed].std() > 0.06
+    # underlayer greys the gaps between the strokes, and strokes laid in rows leave fewer and
+    # more even gaps than scattered ones: 0.044 here, from 0.1 with bare, scattered gaps).
+    assert drawn[shadowed].std() > 0.03
 
 
 def test_a_foreign_object_with_the_grounds_name_is_left_alone(bpy_module):

@@ -162,3 +162,27 @@ def test_viewport_compositor_is_switched_on(drawing):
     api.add_paper(scene)
     spaces = [s for screen in bpy.data.screens for a in screen.areas for s in a.spaces if s.type == "VIEW_3D"]
     assert spaces and all(s.shading.use_compositor != "DISABLED" for s in spaces)
+
+
+def test_each_file_draws_on_its_own_sheet_and_keeps_it(drawing, tmp_path):
+    """No seed given: the file's own, from its name, kept when the paper changes or comes back;
+    another file's name gives another sheet (another tooth), a given seed is used as it is."""
+    import bpy
+
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import paper
+
+    scene, _ = drawing
+    unsaved = api.add_paper(scene, edges=False).seed
+    assert unsaved == paper.own_seed()
+    assert api.add_paper(scene, depth=0.3).seed == unsaved  # a change keeps the sheet
+    api.remove_paper(scene)
+    assert api.add_paper(scene).seed == unsaved  # the same file, the same sheet
+    api.remove_paper(scene)
+    bpy.ops.wm.save_as_mainfile(filepath=str(tmp_path / "another drawing.blend"))
+    saved = api.add_paper(scene, edges=False)
+    assert saved.seed == paper.own_seed() != unsaved
+    # The group's tooth is the new sheet's (on 4.2 the tile is loaded, then copied frame-sized).
+    assert saved.tooth_spec().name != api.PaperSettings(seed=unsaved).tooth_spec().name
+    assert bpy.data.images.get(saved.tooth_spec().name) is not None
+    assert api.add_paper(scene, seed=5).seed == 5

@@ -47,6 +47,19 @@ def test_strokes_are_elongated_along_their_direction(texture):
     assert along > 2 * _correlation(cross, -3, 5)
 
 
+def test_hatching_is_laid_in_rows_at_mid_tones():
+    """The fine strokes lie side by side in rows (pitch 256 / 80 = 3.2 texels for 3-texel strokes),
+    every other row darkening first: at a mid tone the coverage one row over is anti-correlated
+    and two rows over correlated again. Random centres (the broad field's) leave it uncorrelated,
+    with clumps and gaps instead."""
+    in_rows = stroke_field(Identity(), 2.5, 256, 256, 18.0, 3.0, 0.0, 7.0, 0.2, seed=3, rows=True)
+    scattered = stroke_field(Identity(), 2.5, 256, 256, 18.0, 3.0, 0.0, 7.0, 0.2, seed=3, rows=False)
+    for tone in (0.5, 0.7):
+        hatched, loose = in_rows > tone, scattered > tone
+        assert _correlation(hatched, 3, 0) < -0.08 and _correlation(hatched, 6, 0) > 0.08
+        assert abs(_correlation(loose, 3, 0)) < 0.05 and abs(_correlation(loose, 6, 0)) < 0.05
+
+
 def test_texture_tiles_in_both_axes(texture):
     """The wrap seam is no different from any other pair of neighbouring texels."""
     field = texture[..., 0]

@@ -82,7 +82,8 @@ def _check(width, height, kind, coarseness, seed) -> tuple:
     return width, height, spec, coarseness, validate.seed(seed)
 
 
-TOOTH_SLOPE = 1.5  # the slope's weight in the tooth, against the height's 1
+TOOTH_SLOPE = 0.7  # the slope's weight in the tooth, against the height's 1 (at 1.5 viewers saw the darks
+# "embossed like an overlay": charcoal sits on the peaks, the slope only leans it to the shadowed side)
 
 
 def sheet_height(width: int, height: int, kind: str = "medium", coarseness=None, seed: int = 0) -> np.ndarray:

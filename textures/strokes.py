@@ -8,7 +8,8 @@ strokes and their tone coordinate becomes a threshold, as in tonal art maps and 
 textures:
 
 - each stroke is an elongated, tapered mark of random length and width, at random position,
-  with a tone coordinate y = C(U);
+  with a tone coordinate y = C(U); in the fine fields (R, G) the strokes are then hatched in rows
+  (see _in_rows): moved onto rows across their direction, their coordinate mostly the row's;
 - a texel stores the largest y of the strokes over it, weighted by how deep inside the stroke
   it lies (the edges and tapered ends only show in darker tones, as pressure does);
 - the values are ranked over the texture and passed through C again, so a fraction
@@ -84,6 +85,56 @@ def _directional_blur(field: np.ndarray, along: float, across: float) -> np.ndar
     return np.fft.irfft2(np.fft.rfft2(field) * gain, s=field.shape).astype(np.float32)
 
 
+ROW_CLASSES = 16  # rows come in this many ranks, interleaved (a 1-D ordered dither)
+ROW_ORDER = 0.6  # the share of a stroke's tone coordinate its row decides
+FREE_BELOW = 0.4  # strokes of a lower tone coordinate (drawn in the darks only) are not moved into rows
+
+
+def _bit_reversed(n: int) -> np.ndarray:
+    """0 .. n-1 (n a power of two) in bit-reversed order, divided by n: 0, 1/2, 1/4, 3/4, ..."""
+    bits = n.bit_length() - 1
+    return np.array([int(format(i, f"0{bits}b")[::-1], 2) for i in range(n)], dtype=np.float64) / n
+
+
+def _unit_hash(keys: np.ndarray, salt: int) -> np.ndarray:
+    """A fixed pseudo-random value in [0, 1) per integer key (the same key, the same value)."""
+    mixed = (keys.astype(np.uint64) * np.uint64(2654435761) + np.uint64(salt * 40503)) % np.uint64(2**32)
+    mixed = (mixed ^ (mixed >> np.uint64(15))) * np.uint64(2246822519) % np.uint64(2**32)
+    return ((mixed ^ (mixed >> np.uint64(13))) % np.uint64(1 << 20)).astype(np.float64) / float(1 << 20)
+
+
+def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, height: int, rng):
+    """Stroke centres moved onto rows across their direction, and their tone coordinate mostly
+    the row's: how a hand hatches, each stroke beside the last, not at random positions. Random
+    centres leave clumps and gaps at every mid tone (viewers: "flame-shaped light gaps", "camouflage
+    patches"); here the rows that darken first are every other one, then the ones between
+    (bit-reversed ranks), so a mid tone is evenly spaced hatching and darker tones fill in
+    between. Still nested (a stroke's coordinate never changes), and still a threshold per
+    stroke, so a row is drawn in dashes, not as one line. The row pitch is a little over the
+    stroke width and divides the texture's height, so level rows tile."""
+    count = max(ROW_CLASSES, int(round(height / (thickness * 1.15) / ROW_CLASSES)) * ROW_CLASSES)
+    pitch = height / count
+    patch = 3.0 * length  # how far along a row one patch of hatching runs
+    nx, ny = -math.sin(angle), math.cos(angle)  # across the strokes
+    across = cx * nx + cy * ny
+    row = np.round(across / pitch)
+    shift = row * pitch - across + rng.uniform(-0.25, 0.25, cx.shape) * pitch
+    # A hand hatches a patch, then the next: along each band of rows the interleaving starts anew
+    # every few stroke lengths, at a random phase, so a flat tone is not one perfectly periodic
+    # grating (viewers: "regular, evenly spaced stripes, a processing artifact").
+    along = cx * -ny + cy * nx
+    band = np.floor(row / ROW_CLASSES).astype(np.int64)
+    band_start = _unit_hash(band, 1) * patch
+    patch_index = np.floor((along + band_start) / patch).astype(np.int64)
+    phase = np.floor(_unit_hash(patch_index * 7919 + band, 2) * ROW_CLASSES).astype(np.int64)
+    ranks = _bit_reversed(ROW_CLASSES)[(row.astype(np.int64) + phase) % ROW_CLASSES]
+    coordinate = ROW_ORDER * (ranks + rng.random(cx.shape) / ROW_CLASSES) + (1.0 - ROW_ORDER) * order
+    # The strokes that only the darks draw stay where they fell: the last gaps of a dark passage
+    # filled in rows were regular light stripes (viewers: "evenly spaced white eraser streaks").
+    shift = np.where(coordinate > FREE_BELOW, shift, 0.0)
+    return cx + shift * nx, cy + shift * ny, coordinate
+
+
 def stroke_field(
     operator: Operator,
     density: float,
@@ -95,6 +146,7 @@ def stroke_field(
     angle_spread: float,
     softness: float,
     seed: int,
+    rows: bool = False,
 ) -> np.ndarray:
     """One field of nested strokes: float32 (height, width) thresholds in [0, 1], tiling.
 
@@ -103,6 +155,7 @@ def stroke_field(
     thickness  mean stroke width in texels (0.6x .. 1.5x)
     angle      mean direction in degrees from +u; each stroke within +-angle_spread
     softness   0 hard-edged marks .. 1 soft marks that fade across their width
+    rows       hatching: strokes laid side by side in rows (see _in_rows), not at random
     """
     rng = np.random.default_rng(seed)
     mean_area = length * 1.05 * thickness * 1.05 * 0.8
@@ -111,7 +164,10 @@ def stroke_field(
     widths = thickness * rng.uniform(0.6, 1.5, count)
     angles = np.radians(angle + rng.uniform(-angle_spread, angle_spread, count))
     cx, cy = rng.uniform(0, width, count), rng.uniform(0, height, count)
-    tone = operator.apply_unit(rng.random(count))  # the CET's grain coordinate y = C(U)
+    order = rng.random(count)
+    if rows:
+        cx, cy, order = _in_rows(cx, cy, order, math.radians(angle), thickness, length, height, rng)
+    tone = operator.apply_unit(order)  # the CET's grain coordinate y = C(U)
     pressure_start = rng.uniform(0.75, 1.0, count)  # heavier where the stick lands
     field = np.zeros(height * width, dtype=np.float64)
     # Strokes in batches of similar size, each over a square window around its centre.
@@ -163,9 +219,9 @@ def strokes(
         raise ValueError(f"operator must be a charcoal.textures operator, got {operator!r}")
     density, width, height, length, thickness, angle_spread, cross_angle, seed = check_stroke_params(
         density, width, height, length, thickness, angle_spread, cross_angle, seed)
-    fine = stroke_field(operator, density, width, height, length, thickness, 0.0, angle_spread, 0.2, seed)
+    fine = stroke_field(operator, density, width, height, length, thickness, 0.0, angle_spread, 0.2, seed, rows=True)
     cross = stroke_field(operator, density, width, height, length * 0.9, thickness, cross_angle, angle_spread,
-                         0.2, seed + 1)
+                         0.2, seed + 1, rows=True)
     broad = stroke_field(operator, density * 0.8, width, height, min(length * 2.2, min(width, height) / 4.0),
                          thickness * 2.0, 14.0, angle_spread, 0.7, seed + 2)
     # Rubbed: the fine strokes blurred across a few texels, re-ranked so it still nests.

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import atexit
 import json
+import zlib
+from pathlib import Path
 
 import bpy
 
@@ -33,6 +35,13 @@ def _tree_and_output(scene, create=True):
     if output is None and create:
         raise CharcoalError(f"the compositor of {scene.name!r} has no output node (Composite or Group Output)")
     return tree, output
+
+
+def own_seed() -> int:
+    """The file's own sheet: a seed from the file's name, stable (the same file always draws on
+    the same sheet) and different between drawings (viewers compared pictures and found one sheet
+    under all of them). Per file, not per scene: the scenes of a file share the paper's group."""
+    return zlib.crc32(Path(bpy.data.filepath).stem.encode("utf-8")) & 0x7FFFFFFF
 
 
 def paper_node(scene):
