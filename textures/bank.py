@@ -30,7 +30,7 @@ __all__ = ["CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry", "build_ban
 
 MANIFEST = "bank.json"
 FORMAT_VERSION = 4  # bump when generation changes, so old caches are rebuilt (3: the tooth follows the relief;
-# 4: fine strokes in rows, the tooth leans less to the relief)
+# 4: fine strokes in rows, the tooth leans less to the relief and is coarser)
 
 
 @dataclass(frozen=True)
