@@ -18,6 +18,7 @@ from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLI
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
 TEXTURE_SIZE = 512
+STROKE_OVERSAMPLE = 2  # stroke texture texels per texel of the settings (1024 texels across)
 
 
 @table_fields(MATERIAL)
@@ -81,8 +82,11 @@ class CharcoalSettings:
             # The construction's C(U) is the identity here: the model's C already sets the tone
             # that the thresholds are compared with, and applying it to both would cancel it
             # (coverage 1 - C^-1(C(N.L)) = 1 - N.L, a gamma slider that does nothing).
-            return StrokeSpec(Identity(), self.stroke_density, TEXTURE_SIZE, TEXTURE_SIZE, self.mark_length,
-                              self.mark_width, seed=self.seed)
+            # Drawn at STROKE_OVERSAMPLE texels per texel of the settings (sizes, grain scale), so a
+            # texel is under a pixel: sampled Closest, 1.8 px texels showed as "square pixel-blocks".
+            size = TEXTURE_SIZE * STROKE_OVERSAMPLE
+            return StrokeSpec(Identity(), self.stroke_density, size, size, self.mark_length * STROKE_OVERSAMPLE,
+                              self.mark_width * STROKE_OVERSAMPLE, seed=self.seed)
         return self.cet_spec()
 
     def cet_spec(self) -> CETSpec:
@@ -117,8 +121,9 @@ class CharcoalSettings:
             a, b, c = self.table_edge
             values[(TABLE_EDGE_NODE, "Vector_001")] = (a, b, -c)
         spec = self.texture_spec()
-        values[(ENHANCE_NODE, "Texture Width")] = float(spec.width)
-        values[(ENHANCE_NODE, "Texture Height")] = float(spec.height)
+        texels = STROKE_OVERSAMPLE if self.grain_mode == "strokes" else 1  # the lookup counts settings' texels
+        values[(ENHANCE_NODE, "Texture Width")] = float(spec.width / texels)
+        values[(ENHANCE_NODE, "Texture Height")] = float(spec.height / texels)
         if self.grain_space == "object":
             values[(MAPPING_NODE, "Rotation")] = self.object_plane
             values[(MAPPING_NODE, "Scale")] = self.object_scale

@@ -14,7 +14,7 @@ light passage (d small, p large) darkens only the peaks of the tooth and leaves 
 white, and a dark one (p small) fills the valleys too. The same tooth runs through figure and
 background, so the strokes break on it. Chalk is laid the same way, on the peaks. The bump is
 the paper's section 4.4 relief, 1 - depth x (1 - relief)^2, faded where the charcoal fills the
-paper (times the lightness 1 - d_eff). strength 0 returns the frame as it
+paper (times the lightness squared, (1 - d_eff)^2). strength 0 returns the frame as it
 came (a Mix at factor 0), bit for bit.
 """
 
@@ -200,7 +200,10 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     lightness = g.math("SUBTRACT", 1.0, charcoal, name="Lightness")
     # The relief shows where the paper is bare and fades where charcoal fills it (viewers saw "the
     # paper texture pressed evenly through every dark area"): its depth times the lightness.
-    bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), lightness,
+    # Squared: a third of the relief left under a dark passage still read, on toned paper's deeper
+    # relief, as "the bump pattern pressed with equal strength through the darkest areas".
+    bare = g.math("MULTIPLY", lightness, lightness, name="Bare Share")
+    bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), bare,
                                           name="Relief Where Bare"), name="Bump")
     if edges:
         line = build_edges(g, height, tooth, on_frame)
