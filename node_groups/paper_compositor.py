@@ -83,7 +83,7 @@ class PaperSettings:
 
     @property
     def sheet_seed(self) -> int:
-        """The seed in effect (none yet: 0; `api.add_paper` fixes a scene's own when it adds the paper)."""
+        """The seed in effect (none yet: 0; `api.add_paper` fixes the file's own when it adds the paper)."""
         return 0 if self.seed is None else self.seed
 
     @property

@@ -120,10 +120,9 @@ class CharcoalSettings:
         if self.light == "shadow":
             a, b, c = self.table_edge
             values[(TABLE_EDGE_NODE, "Vector_001")] = (a, b, -c)
-        spec = self.texture_spec()
-        texels = STROKE_OVERSAMPLE if self.grain_mode == "strokes" else 1  # the lookup counts settings' texels
-        values[(ENHANCE_NODE, "Texture Width")] = float(spec.width / texels)
-        values[(ENHANCE_NODE, "Texture Height")] = float(spec.height / texels)
+        # The lookup counts the settings' texels (an oversampled stroke texture spans the same 512).
+        values[(ENHANCE_NODE, "Texture Width")] = float(TEXTURE_SIZE)
+        values[(ENHANCE_NODE, "Texture Height")] = float(TEXTURE_SIZE)
         if self.grain_space == "object":
             values[(MAPPING_NODE, "Rotation")] = self.object_plane
             values[(MAPPING_NODE, "Scale")] = self.object_scale

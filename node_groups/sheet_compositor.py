@@ -4,7 +4,7 @@ Per pixel of the rendered frame, in display values (the 'Standard' view transfor
 
     d      = 1 - luminance                      darkness of the drawing
     dep    = h ^ ((1 - d) / d)                  h: the tooth, uniform in (0, 1)
-    d_eff  = d + tooth x (1 - 0.6 d) x (dep - d)  charcoal where it is caught (pressed: filled)
+    d_eff  = d + tooth x (1 - FILLED d) x (dep - d)  charcoal where it is caught (pressed: filled)
     c_eff  = c + tooth x (h ^ ((1 - c) / c) - c)  c: the material's charcoal_chalk AOV
     sheet  = colour x bump x (1 - d_eff), then mixed towards white by c_eff
     out    = mix(frame, sheet, strength)
