@@ -24,12 +24,13 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 6  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
+STROKES_VERSION = 7  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
 # Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes; 6: the rub a soft
-# ramp (no blobs), chalk gathered in the brightest part
+# ramp (no blobs), chalk gathered in the brightest part;
+# 7: chalk hatched along the main strokes
 UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
 RUB_SPREAD = 1.5  # how far the rubbed field's streaks spread the rubbed tone about its mean
-CHALK_BROAD = 0.6  # the broad strokes' share of the chalk
+CHALK_MOST_STROKES = 0.8  # the share of the main field's strokes laid in chalk at full light
 
 
 def _unit(g: Graph, operation: str, a, b, c=None, name: str = "", label: str = ""):
@@ -142,18 +143,13 @@ def strokes_spec():
     # White chalk (on toned paper) where the shade is above the paper light: 0 at it, 1 at full light.
     light = _unit(g, "DIVIDE", g.math("SUBTRACT", enhanced, paper_light, name="Above Paper Light"),
                   g.math("SUBTRACT", 1.0001, paper_light, name="Light Range"), name="Chalk Light")
-    # Laid with the side of the stick (the broad field, nested the same way) and soft edged:
-    # the lighter the passage, the more chalk strokes. Viewers took chalk laid in the fine
-    # field for "posterized specular highlights": islands with the highlight's exact edge.
-    # The strokes' own direction runs through it (the main field, lighter): viewers saw chalk
-    # without it as "blocks of even white speckle with hard edges, no stroke direction".
-    # The broad strokes weigh less and the light is squared: chalk gathers in the brightest part
-    # as hatched strokes, thinning out towards the half lights (full broad strokes over the whole
-    # light side read as "crisp white patches shaped like glossy reflections").
-    chalk_field = g.math("MAXIMUM", g.math("MULTIPLY", fields["Blue"], CHALK_BROAD, name="Chalk Broad"),
-                         g.math("MULTIPLY", main, 0.9, name="Chalk Along Strokes"), name="Chalk Field")
-    chalk = _mark(g, chalk_field, g.math("SUBTRACT", 1.0, g.math("MULTIPLY", light, light, name="Chalk Gathered"),
-                                         name="Chalk Tone"),
+    # Hatched: chalk strokes in the main field's direction, more of them the lighter the passage
+    # (0.8 of them at full light), so the lights read as strokes laid with the stick. Chalk from
+    # the broad field read as "posterized specular highlights" (islands with the highlight's edge)
+    # and, gathered in the brightest part (the light squared), as "glossy photographic glints";
+    # hatched strokes beat the gathered chalk in a side-by-side comparison (session 7).
+    chalk = _mark(g, main, g.math("SUBTRACT", 1.0, g.math("MULTIPLY", light, CHALK_MOST_STROKES, name="Chalk Strokes Asked"),
+                                  name="Chalk Tone"),
                   g.math("MULTIPLY", sharp, 0.25, name="Chalk Sharpness"), "Chalk")
 
     g.output("Strokes", strokes)

@@ -141,8 +141,10 @@ PRESETS = {
     "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.55, hatching=0.0, darkest=0.2, stroke_density=2.2,
                                      smudge=0.0, underlayer=0.0),
     "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.7, hatching=0.4, smudge=0.25),  # missile, pig
-    # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus).
-    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=1.0, underlayer=0.45),
+    # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus). Rubbed
+    # 0.6 of the way: fully rubbed, spheres read as "smooth photographic gradients with speckle on
+    # top"; at 0.6 the strokes along the form show through (it won a side-by-side, session 7).
+    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=0.6, underlayer=0.45),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).
     # Its lights' edge made ragged by the tone jitter (a hard iso-line of the shade read as

@@ -171,6 +171,7 @@ def test_apply_sets_the_view_transform_and_says_so(bpy_module, cube, capsys):
 
 def test_apply_each_gives_every_object_its_own_style(bpy_module, cube):
     from charcoal.charcoal_addon import api
+    from charcoal.node_groups import PRESETS
 
     bpy = bpy_module
     bpy.ops.mesh.primitive_uv_sphere_add(location=(3, 0, 0))
@@ -178,7 +179,7 @@ def test_apply_each_gives_every_object_its_own_style(bpy_module, cube):
     first, second = api.apply_each([cube, ball], preset="smudged")
     api.configure(second, smudge=0.0)
     assert first != second
-    assert api.settings_of(first).smudge == 1.0 and api.settings_of(second).smudge == 0.0
+    assert api.settings_of(first).smudge == PRESETS["smudged"].smudge > 0.0 and api.settings_of(second).smudge == 0.0
 
 
 def run_cli(*args, env_dir):

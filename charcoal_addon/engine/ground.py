@@ -44,7 +44,10 @@ GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 TABLE_LINE = 0.85  # its darkness by default
-CONTACT_ANGLE = 0.8  # radians: the overhead light's spread, how far the contact shadow reaches
+# Radians: the overhead light's spread, how far the contact shadow reaches. Narrow: at 0.8 the
+# contact shadow's wide penumbra ended in "a wide spray of loose dots" (the steps of GROUND_TONES
+# over a slow gradient); 0.25 won a side-by-side comparison on two scenes (session 7).
+CONTACT_ANGLE = 0.25
 
 
 def is_ground(obj) -> bool:
