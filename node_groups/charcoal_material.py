@@ -22,6 +22,7 @@ from .charcoal_strokes import STROKES
 from .graph import Graph
 from .settings import CharcoalSettings
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
+from .settings_table import SIZE_VARIETY_NODE
 from .settings_table import TABLE_EDGE_NODE, TABLE_NODE
 from .spec import GraphSpec, Ref
 
@@ -226,8 +227,7 @@ def _form_normal(g: Graph, space: str, normal):
 
 
 def _zoom_octave(g: Graph):
-    """(octave scale, blend): log2 of how much smaller the surface is on screen now than when the
-    grain was laid, split into a whole octave (the texture scale) and the blend to the next.
+    """log2 of how much smaller the surface is on screen now than when the grain was laid.
 
     Pixels per world unit now = frame pixels x (lens / sensor / depth) for a perspective camera,
     frame pixels / ortho scale for an orthographic one (both driven from the scene's camera).
@@ -243,8 +243,26 @@ def _zoom_octave(g: Graph):
                          name="Perspective Per Unit")
     per_unit = g.mix(is_ortho, perspective, camera["Z"], name="Per Unit")
     pixels = g.math("MULTIPLY", camera["X"], per_unit, name="Pixels Per Unit Now")
-    octave = g.math("LOGARITHM", g.math("DIVIDE", 100.0, pixels, name=ZOOM_NODE, label="Pixels per unit when laid / now"),
-                    2.0, name="Octave")
+    return g.math("LOGARITHM", g.math("DIVIDE", 100.0, pixels, name=ZOOM_NODE, label="Pixels per unit when laid / now"),
+                  2.0, name="Octave")
+
+
+def _size_by_region(g: Graph, regions):
+    """Octaves by which the strokes are larger (> 0) or finer here: a slow noise, centred, times
+    `Size Variety` (driven). A hand's strokes are not one size over a whole figure (viewers:
+    "the same size and density of flecks on every surface", "stamped dabs"). Constant where the
+    surface is, so the strokes stay put; only their scale differs from region to region."""
+    blue = g.add("ShaderNodeSeparateColor", "Size Region Parts", Color=regions)["Blue"]
+    # The noise is near 0.5 (about +-0.08): a ramp over +-0.083 spreads it over [-0.5, 0.5].
+    ramp = g.add("ShaderNodeMath", "Size Region", {"operation": "MULTIPLY_ADD", "use_clamp": True},
+                 Value=blue, Value_001=6.0, Value_002=-2.5)["Value"]
+    centred = g.math("SUBTRACT", ramp, 0.5, name="Size Centred")
+    return g.math("MULTIPLY", centred, 0.0, name=SIZE_VARIETY_NODE, label="Size variety (octaves)")
+
+
+def _octaves(g: Graph, octave):
+    """(texture scale, blend): the octave split into a whole one (the scale) and the blend to
+    the next (the infinite-zoom crossfade: continuous as the octave moves)."""
     whole = g.math("FLOOR", octave, name="Whole Octave")
     blend = g.math("SUBTRACT", octave, whole, name="Octave Blend")
     scale = g.math("POWER", 2.0, g.math("MULTIPLY", whole, -1.0, name="Minus Octave"), name="Octave Scale")
@@ -255,21 +273,21 @@ def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = Fals
     """The stroke texture at two octaves of the surface, and the Charcoal Strokes group.
     one_direction: no regions of the other direction (a ground's cast shadows, hatched one way)."""
     stroke_position = enhance["Stroke Position"]
-    if space == "object":
-        scale, blend = _zoom_octave(g)
-    else:  # screen and UV grain keep one scale: no zoom to follow
-        scale, blend = 1.0, 0.0
+    regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
+                    Vector=position, Scale=1.0 / REGION_PIXELS, Detail=0.0)["Color"]
+    size = _size_by_region(g, regions)
+    # Object grain follows the zoom; screen and UV grain keep one scale (only the regions' sizes).
+    octave = g.math("ADD", _zoom_octave(g), size, name="Octave Here") if space == "object" else size
+    scale, blend = _octaves(g, octave)
     near_at = g.add("ShaderNodeVectorMath", "Near Position", {"operation": "SCALE"}, Vector=stroke_position,
                     Scale=scale)["Vector"]
     far_at = g.add("ShaderNodeVectorMath", "Far Position", {"operation": "SCALE"}, Vector=near_at, Scale=0.5)["Vector"]
     near, far = (g.add("ShaderNodeTexImage", name, {"interpolation": "Closest", "extension": "REPEAT"}, name,
                        Vector=at) for name, at in zip(STROKE_IMAGE_NODES[:2], (near_at, far_at)))
-    regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
-                    Vector=position, Scale=1.0 / REGION_PIXELS, Detail=0.0)
     return g.add("ShaderNodeGroup", STROKES_NODE, {"node_tree": Ref("node_group", STROKES)},
                  Near=near["Color"], Far=far["Color"], **{
                      "Enhanced Shade": enhance["Enhanced Shade"], "Near Rubbed": near["Alpha"],
-                     "Far Rubbed": far["Alpha"], "Octave Blend": blend, "Region": regions["Color"],
+                     "Far Rubbed": far["Alpha"], "Octave Blend": blend, "Region": regions,
                      "Following Form": 1.0 if one_direction else enhance["Following Form"]})
 
 

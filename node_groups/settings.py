@@ -13,6 +13,7 @@ from dataclasses import asdict, fields, replace
 
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
+from .settings_table import SIZE_VARIETY_NODE
 from .settings_table import TABLE_EDGE_NODE, TABLE_NODE
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
@@ -115,7 +116,7 @@ class CharcoalSettings:
         (animatable ones included: the value their driver gives)."""
         values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
                   for row in MATERIAL if row.socket
-                  and (row.node not in (STROKES_NODE, VARIETY_NODE, JITTER_NODE) or self.grain_mode == "strokes")
+                  and (row.node not in (STROKES_NODE, VARIETY_NODE, JITTER_NODE, SIZE_VARIETY_NODE) or self.grain_mode == "strokes")
                   and (row.node != TABLE_NODE or self.light == "shadow")}
         if self.light == "shadow":
             a, b, c = self.table_edge
@@ -138,9 +139,13 @@ class CharcoalSettings:
 PRESETS = {
     # Strokes (the default grain): each style keeps the lights as bare paper.
     # The paper's left teapot: low density, high contrast, no smudge; lit silhouettes dissolve.
+    # Half the size variety: its few strokes show the shading only where they are laid evenly
+    # (the blurred drawing's rank correlation with C(N.L), 0.967 at one size, 0.944 at full variety).
     "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.55, hatching=0.0, darkest=0.2, stroke_density=2.2,
-                                     smudge=0.0, underlayer=0.0),
-    "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.7, hatching=0.4, smudge=0.25),  # missile, pig
+                                     smudge=0.0, underlayer=0.0, size_variety=0.5),
+    # More paper left bare (0.6; at 0.7 "the box's face covered in an even, blotchy speckle": it won
+    # a side-by-side from either side, session 7).
+    "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.6, hatching=0.4, smudge=0.25),  # missile, pig
     # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus). Rubbed
     # 0.6 of the way: fully rubbed, spheres read as "smooth photographic gradients with speckle on
     # top"; at 0.6 the strokes along the form show through (it won a side-by-side, session 7).

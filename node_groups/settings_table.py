@@ -31,6 +31,7 @@ STROKES_NODE = "Charcoal Strokes"
 REFLECTED_NODE = "Reflected Light"
 ZOOM_NODE = "Zoom Octave"
 VARIETY_NODE = "Direction Variety"
+SIZE_VARIETY_NODE = "Size Variety"
 JITTER_NODE = "Tone Jitter"
 FORM_PLANE_NODE = "Form Plane"  # the shading normal carried into the object grain plane
 TABLE_NODE = "Table Line Weight"  # a ground's: the table's back edge
@@ -169,7 +170,7 @@ MATERIAL = (
             help="strokes: mean stroke length", section="Strokes", label="Mark Length"),
     Setting("mark_width", "float", 3.0, hard=(0.5, 32.0), soft=(0.5, 8.0), unit="texels", flag="--mark-width",
             help="strokes: mean stroke width", section="Strokes", label="Mark Width"),
-    Setting("paper_light", "float", 0.7, hard=(0.05, 1.0), animates=True, node=STROKES_NODE, socket="Paper Light",
+    Setting("paper_light", "float", 0.6, hard=(0.05, 1.0), animates=True, node=STROKES_NODE, socket="Paper Light",
             flag="--paper-light", help="strokes: enhanced shade above which the paper is left bare",
             section="Strokes", label="Paper Light"),
     Setting("darkest", "float", 0.13, hard=(0.0, 0.9), animates=True, node=STROKES_NODE, socket="Darkest",
@@ -179,6 +180,10 @@ MATERIAL = (
             socket="Value_001", expression=DEGREES, flag="--direction-variety",
             help="strokes: how far the hatching direction turns from one object to the next", section="Strokes",
             label="Direction Variety"),
+    Setting("size_variety", "float", 1.0, hard=(0.0, 2.0), unit="octaves", animates=True, node=SIZE_VARIETY_NODE,
+            socket="Value_001", flag="--size-variety",
+            help="strokes: how far the strokes' size changes from one region of a figure to the next (1: from 0.7x "
+            "to 1.4x; 0: one size)", section="Strokes", label="Size Variety"),
     Setting("follow_form", "float", 0.8, hard=(0.0, 1.0), animates=True, node=ENHANCE_NODE, socket="Follow Form",
             flag="--follow-form", help="strokes: how far the hatching turns, in steps, to run along the form's "
             "outline where it turns away (0: one angle per object)", section="Strokes", label="Follow Form"),
@@ -267,7 +272,7 @@ PAPER = (
             flag="--paper-coarseness", help="size of the paper's tooth (none: the paper type's; at most a tile / 8)",
             section="Paper", label="Coarseness"),
     Setting("light_angle", "float", 135.0, hard=(-360.0, 360.0), unit="degrees", help="where the relief is lit from"),
-    Setting("depth", "float", None, hard=(0.0, 1.0), help="how far below white the relief reaches (none: the "
+    Setting("depth", "float", None, hard=(0.0, 1.0), help="how far below white the relief reaches on average (none: the "
             "paper type's)", section="Paper", label="Depth"),
     Setting("tooth", "float", None, hard=(0.0, 1.0), flag="--paper-tooth",
             help="how much of the charcoal (and chalk) the tooth catches (none: the paper type's)",

@@ -37,6 +37,8 @@ CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.6, 0.8, 0.8
 # along the line now breaks it, the tooth only roughens it.
 LINE_TOOTH = 0.3  # 0.45: faint lines "dissolve into dotted noise rather than a dragged line"
 FILLED = 0.6  # how much of the tooth the heaviest charcoal fills (tooth share x (1 - FILLED x darkness))
+UNEVEN_RELIEF = 0.5  # how far the relief's depth strays from the sheet's depth (0.5: half to 1.5 of it)
+UNEVEN_LIGHT = 0.03  # how much darker the sheet is where it is least light
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -81,7 +83,7 @@ def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
                   name=f"{prefix} Caught")
 
 
-def build_edges(g: Graph, tooth_height, tooth, on_frame):
+def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     """Lost-and-found contour darkness from the material's contour AOV (0 where `Edges` is 0).
 
     Found where the depth or the normal breaks (silhouettes, creases) on a figure; its weight
@@ -117,7 +119,6 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame):
     # silhouette (the filters mark only the figure's side), before the passes move it about.
     # The slow noises: where the hand pressed (R, ~8 px) and, along stretches (G, ~40 px), where
     # the line is lost altogether (viewers: "a perfect closed contour of even thickness").
-    wobble = tiled_channels(g, WOBBLE_IMAGE_NODE, "Slow noises (tile)")
     stretch = g.math("ADD", on_frame, wobble["Green"], name="Stretch On Frame")
     kept = clamp01(g, g.math("MULTIPLY_ADD", stretch, 4.0, -4.0 * LOST_STRETCH, name="Stretch Kept"), "Line Kept")
     weighted = g.math("MULTIPLY", g.math("MULTIPLY", sharp, found, name="Found Edge"), kept, name="Weighted Edge")
@@ -203,10 +204,22 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     # Squared: a third of the relief left under a dark passage still read, on toned paper's deeper
     # relief, as "the bump pattern pressed with equal strength through the darkest areas".
     bare = g.math("MULTIPLY", lightness, lightness, name="Bare Share")
+    # No sheet is even: its relief shows more in some parts than in others, and it is a little
+    # lighter in some (a slow noise; viewers: "a perfectly even emboss pattern, the same in every
+    # corner, a texture overlay"). The relief at 1 -+ UNEVEN_RELIEF of `depth` (the same on
+    # average: a shallower sheet lost a side-by-side); the light from the same noise folded about
+    # its middle (another pattern from the same sample).
+    slow = tiled_channels(g, WOBBLE_IMAGE_NODE, "Slow noises (tile)")
+    uneven = g.math("ADD", on_frame, slow["Blue"], name="Sheet Uneven")
+    depth = g.math("MULTIPLY", depth, g.math("MULTIPLY_ADD", uneven, 2.0 * UNEVEN_RELIEF, 1.0 - UNEVEN_RELIEF,
+                                             name="Relief Here"), name="Depth Here")
     bump = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("MULTIPLY", shadow, depth, name="Shadow Depth"), bare,
                                           name="Relief Where Bare"), name="Bump")
+    folded = g.math("ABSOLUTE", g.math("MULTIPLY_ADD", uneven, 2.0, -1.0, name="Uneven Centred"), name="Uneven Folded")
+    bump = g.math("MULTIPLY", bump, g.math("MULTIPLY_ADD", folded, -UNEVEN_LIGHT, 1.0, name="Sheet Light"),
+                  name="Uneven Bump")
     if edges:
-        line = build_edges(g, height, tooth, on_frame)
+        line = build_edges(g, height, tooth, on_frame, slow)
         lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
                            name="Drawn Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")

@@ -30,6 +30,7 @@ def background_mask(size, ortho, centre_px=(0.0, 0.0), radius=1.0, margin=3):
 
 def test_white_background_becomes_paper_within_its_depth(drawing, tmp_path):
     from charcoal.charcoal_addon import api
+    from charcoal.node_groups.sheet_compositor import UNEVEN_LIGHT, UNEVEN_RELIEF
 
     scene, _ = drawing
     plain = render(tmp_path, "plain", scene)
@@ -40,7 +41,9 @@ def test_white_background_becomes_paper_within_its_depth(drawing, tmp_path):
     values = papered[background]
     assert values.std() > 0.02  # no longer flat
     white = min(PAPER_COLOURS["white"])  # the sheet is off-white
-    assert values.min() >= white * (1.0 - 0.25) - 0.5 / 255 and values.max() <= 1.0
+    # The sheet is uneven: its relief strays from the depth by UNEVEN_RELIEF, its light by UNEVEN_LIGHT.
+    deepest = 0.25 * (1.0 + UNEVEN_RELIEF)
+    assert values.min() >= white * (1.0 - deepest) * (1.0 - UNEVEN_LIGHT) - 0.5 / 255 and values.max() <= 1.0
     assert np.median(values) > 1.0 - 0.25 / 2  # compressed near white
 
 
@@ -186,3 +189,28 @@ def test_each_file_draws_on_its_own_sheet_and_keeps_it(drawing, tmp_path):
     assert saved.tooth_spec().name != api.PaperSettings(seed=unsaved).tooth_spec().name
     assert bpy.data.images.get(saved.tooth_spec().name) is not None
     assert api.add_paper(scene, seed=5).seed == 5
+
+
+def _block_stats(image, block):
+    """(standard deviation, mean) of each block x block square."""
+    h, w = (s - s % block for s in image.shape)
+    blocks = image[:h, :w].reshape(h // block, block, w // block, block).swapaxes(1, 2).reshape(-1, block * block)
+    return blocks.std(axis=1), blocks.mean(axis=1)
+
+
+def test_the_sheet_is_uneven_as_paper_is(bpy_module, tmp_path):
+    """No sheet is even: over an empty sheet the relief shows more in some parts than in others
+    and the paper is a little lighter in some, slowly (not from one pixel to the next)."""
+    import bpy
+
+    from charcoal.charcoal_addon import api
+    from charcoal.node_groups.sheet_compositor import UNEVEN_LIGHT
+
+    scene, sphere = sphere_scene(256, ORTHO)
+    bpy.data.objects.remove(sphere)
+    api.add_paper(scene, tile=256, edges=False)  # at 256 texels the unevenness is about 100 px across
+    sheet = render(tmp_path, "sheet", scene)
+    relief, light = _block_stats(sheet, 32)
+    # An even sheet's blocks differ by their few bumps only (about 1.2x); this one's by 2x or more.
+    assert relief.max() / relief.min() > 2.0, relief
+    assert 0.004 < light.max() - light.min() < UNEVEN_LIGHT + 0.05

@@ -84,3 +84,18 @@ def test_bank_round_trip(tmp_path):
     assert sorted(bank.generated) == sorted(s.name for s in specs)
     assert [spec_from_dict(s.params()) for s in specs] == specs
     assert build_bank(tmp_path, specs).reused == [s.name for s in specs]
+
+
+def test_the_sheets_unevenness_is_uniform_and_slow():
+    from charcoal.textures.sheet import sheet_wobble
+
+    slow = sheet_wobble(256, 256, seed=2)
+    uneven, wander = slow[..., 2], slow[..., 0]
+    counts = np.histogram(uneven, bins=10, range=(0, 1))[0]
+    assert np.abs(counts - uneven.size / 10).max() <= 1  # equalised: every share of the sheet alike
+
+    def lagged(field, lag):
+        return np.corrcoef(field.ravel(), np.roll(field, lag, axis=1).ravel())[0, 1]
+
+    # Patches far larger than the contour's wander: still alike 20 texels on, where the wander is not.
+    assert lagged(uneven, 20) > 0.7 and lagged(wander, 20) < 0.3

@@ -51,6 +51,7 @@ def test_charcoal_is_caught_by_the_tooth_in_the_mid_tones(bpy_module, tmp_path):
 
 def test_toned_paper_keeps_its_colour_where_nothing_is_drawn(bpy_module, tmp_path):
     from charcoal.charcoal_addon import api
+    from charcoal.node_groups.sheet_compositor import UNEVEN_LIGHT
     from charcoal.textures import PAPER_COLOURS
 
     scene, sphere = sphere_scene(64, ORTHO)
@@ -62,7 +63,10 @@ def test_toned_paper_keeps_its_colour_where_nothing_is_drawn(bpy_module, tmp_pat
     pixels = np.empty(64 * 64 * 4, dtype=np.float32)
     image.pixels.foreach_get(pixels)
     rgb = pixels.reshape(-1, 4)[:, :3]
-    assert np.abs(rgb - np.array(PAPER_COLOURS["blue_grey"])).max() <= 1.0 / 255
+    colour = np.array(PAPER_COLOURS["blue_grey"])
+    # The sheet's colour where it is lightest, and no darker than its unevenness elsewhere.
+    assert np.abs(np.percentile(rgb, 99.5, axis=0) - colour).max() <= 1.0 / 255
+    assert (rgb >= colour * (1.0 - UNEVEN_LIGHT) - 1.0 / 255).all() and (rgb <= colour + 1.0 / 255).all()
 
 
 def _chalk_material(bpy, value):

@@ -110,7 +110,7 @@ def test_blurred_drawing_follows_the_enhanced_shade(lit_sphere, tmp_path, style)
     blocks = block_means(np.where(inside, final, np.nan), 16)
     target = block_means(np.where(inside, enhanced, np.nan), 16)
     keep = np.isfinite(blocks) & np.isfinite(target)
-    assert _spearman(target[keep], blocks[keep]) >= 0.95
+    assert _spearman(target[keep], blocks[keep]) >= 0.95, _spearman(target[keep], blocks[keep])
 
 
 def _mark_width(image: np.ndarray) -> float:
@@ -128,13 +128,11 @@ def _mark_width(image: np.ndarray) -> float:
     return float(np.mean(widths))
 
 
-def test_strokes_keep_their_width_on_screen_when_the_camera_zooms(bpy_module, tmp_path):
-    """Zoom: 2x closer, the strokes stay on the surface yet keep their width within 1.5x."""
-    from charcoal.charcoal_addon import api
+def _flat_plane(bpy, size: int = SIZE):
+    """A plane facing the camera, filling the frame: (scene, plane, camera)."""
     from charcoal.charcoal_addon.batch import scene_setup
 
     scene = scene_setup.empty_scene()
-    bpy = bpy_module
     bpy.ops.mesh.primitive_plane_add(size=20.0, rotation=(math.radians(90), 0.0, 0.0))
     plane = bpy.context.active_object
     camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
@@ -142,21 +140,47 @@ def test_strokes_keep_their_width_on_screen_when_the_camera_zooms(bpy_module, tm
     scene.camera = camera
     camera.location = (0.0, -8.0, 0.0)
     camera.rotation_euler = (math.radians(90), 0.0, 0.0)
-    scene.render.resolution_x = scene.render.resolution_y = SIZE
+    scene.render.resolution_x = scene.render.resolution_y = size
     scene_setup.paper_world(scene)
     bpy.context.view_layer.update()
-    # A flat mid tone over the whole plane (headlight N.L = 1, so the enhanced shade = gamma of 1):
-    # use the curve operator to pin the tone at 0.45.
-    api.apply([plane], light="headlight", operator="curve", curve=((0.0, 0.45), (1.0, 0.45)), paper_light=1.0,
-              hatching=0.0)
+    return scene, plane, camera
+
+
+# A flat mid tone over the whole plane (headlight N.L = 1, so the enhanced shade = the curve at
+# 1): the curve operator pins the tone at 0.45.
+FLAT_TONE = dict(light="headlight", operator="curve", curve=((0.0, 0.45), (1.0, 0.45)), paper_light=1.0, hatching=0.0)
+
+
+def test_strokes_keep_their_width_on_screen_when_the_camera_zooms(bpy_module, tmp_path):
+    """Zoom: 2x closer, the strokes stay on the surface yet keep their width within 1.5x."""
+    from charcoal.charcoal_addon import api
+
+    scene, plane, camera = _flat_plane(bpy_module)
+    api.apply([plane], **FLAT_TONE)
     far = render(tmp_path, "far", scene)
     camera.location = (0.0, -4.0, 0.0)
-    bpy.context.view_layer.update()
+    bpy_module.context.view_layer.update()
     near = render(tmp_path, "near", scene)
     ratio = _mark_width(near) / _mark_width(far)
     assert 1 / 1.5 <= ratio <= 1.5, ratio
     # ... and the strokes are on the surface: without the octave blend they would double.
     assert _mark_width(far) >= 1.5
+
+
+def test_stroke_size_changes_from_region_to_region(bpy_module, tmp_path):
+    """Size variety: one flat tone is drawn with larger strokes in some parts of the surface and
+    finer ones in others; at 0 the strokes are one size all over."""
+    from charcoal.charcoal_addon import api
+
+    scene, plane, _ = _flat_plane(bpy_module, size=192)
+    mat = api.apply([plane], **FLAT_TONE, size_variety=0.0)
+    spreads = {}
+    for variety in (0.0, 2.0):
+        api.configure(mat, size_variety=variety)
+        image = render(tmp_path, f"variety_{variety}", scene)
+        widths = [_mark_width(image[y:y + 48, x:x + 48]) for y in range(0, 192, 48) for x in range(0, 192, 48)]
+        spreads[variety] = max(widths) / min(widths)
+    assert spreads[2.0] >= 1.6 and spreads[2.0] >= 1.3 * spreads[0.0], spreads
 
 
 def _stroke_direction(patch: np.ndarray) -> float:
@@ -182,9 +206,9 @@ def test_hatching_turns_with_the_form_near_the_outline(bpy_module, tmp_path):
 
     size = 192
     scene, obj = sphere_scene(size=size, segments=128, rings=64)
-    # A flat mid tone everywhere (the curve operator), so only the direction differs.
+    # A flat mid tone everywhere (the curve operator) at one stroke size, so only the direction differs.
     common = dict(light="headlight", operator="curve", curve=((0.0, 0.5), (1.0, 0.5)), paper_light=1.0, hatching=0.0,
-                  direction_variety=0.0, stage="grain")
+                  direction_variety=0.0, size_variety=0.0, stage="grain")
     disc = size / 2.4  # the ball's radius in pixels (ortho scale 2.4, radius 1)
     c, r = size / 2, int(size * 0.06)
     rims = {"left": (c, c - 0.85 * disc), "right": (c, c + 0.85 * disc), "top": (c - 0.85 * disc, c),

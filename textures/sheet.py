@@ -131,14 +131,19 @@ def _equalised(field) -> np.ndarray:
     return ((ranks + 0.5) / field.size).reshape(field.shape).astype(np.float32)
 
 
+UNEVEN_SIZE = 120.0  # texels: the blur of the sheet's unevenness (patches of about 400 pixels)
+
+
 def sheet_wobble(width: int = 512, height: int = 512, seed: int = 0) -> np.ndarray:
-    """Two slow periodic noises, uniform in (0, 1), as float32 (height, width, 4), for the
-    contour: R about 8 pixels (where its copies wander), G about 40 pixels (where a line is
-    lost for a stretch, and how wide it is drawn elsewhere); B repeats R, A is 1."""
+    """Three slow periodic noises, uniform in (0, 1), as float32 (height, width, 4): for the
+    contour, R about 8 pixels (where its copies wander) and G about 40 pixels (where a line is
+    lost for a stretch, and how wide it is drawn elsewhere); for the sheet, B about 120 pixels
+    (how strongly its relief shows and how light it is, which no real sheet has even); A is 1."""
     width, height, seed = validate.size("width", width), validate.size("height", height), validate.seed(seed)
     wander = _equalised(paper_height(width, height, min(8.0, min(width, height) / 8.0), seed + 101))
     stretch = _equalised(paper_height(width, height, min(40.0, min(width, height) / 8.0), seed + 211))
-    return np.stack([wander, stretch, wander, np.ones_like(wander)], axis=-1)
+    uneven = _equalised(paper_height(width, height, min(UNEVEN_SIZE, min(width, height) / 8.0), seed + 307))
+    return np.stack([wander, stretch, uneven, np.ones_like(wander)], axis=-1)
 
 
 def sheet_relief(width: int = 512, height: int = 512, kind: str = "medium", coarseness=None, light_angle: float = 135.0,
