@@ -33,9 +33,13 @@ FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # (below 1, so even the fullest chalk breaks on the tooth: viewers took solid chalk for
 # "posterized specular highlights").
 CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.6, 0.8, 0.8
-# How much of a line the tooth breaks: at 0.8 viewers saw "a chain of even dots"; the pressure
-# along the line now breaks it, the tooth only roughens it.
-LINE_TOOTH = 0.3  # 0.45: faint lines "dissolve into dotted noise rather than a dragged line"
+# How much of a line the tooth breaks, by the line's darkness: LINE_TOOTH + LINE_TOOTH_DARK x
+# darkness. A heavy line is the stick dragged over the paper and breaks on it (at 0.3 for every
+# line viewers saw "a smooth dark contour of even thickness all the way round, like a digital
+# stroke"; the darker lines broken won two side-by-sides); a faint one fades rather than breaking
+# into dots (0.45 for every line: faint lines "dissolve into dotted noise rather than a dragged
+# line"; 0.8: "a chain of even dots").
+LINE_TOOTH, LINE_TOOTH_DARK = 0.15, 0.6
 FILLED = 0.6  # how much of the tooth the heaviest charcoal fills (tooth share x (1 - FILLED x darkness))
 UNEVEN_RELIEF = 0.5  # how far the relief's depth strays from the sheet's depth (0.5: half to 1.5 of it)
 UNEVEN_LIGHT = 0.03  # how much darker the sheet is where it is least light
@@ -161,9 +165,10 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
         lightness = pass_light if lightness is None else g.math("MULTIPLY", lightness, pass_light,
                                                                 name=f"Passes To {i}")
     line = g.math("SUBTRACT", 1.0, lightness, name="Line")
-    # A line is the stick's edge dragged over the paper: part of it lands on the tooth, so a
-    # faint, lost line breaks into the peaks.
-    return caught(g, line, tooth_height, LINE_TOOTH, "Line")
+    # A line is the stick's edge dragged over the paper: part of it lands on the tooth, the more
+    # the heavier the line.
+    share = g.math("MULTIPLY_ADD", line, LINE_TOOTH_DARK, LINE_TOOTH, name="Line Tooth Share")
+    return caught(g, line, tooth_height, share, "Line")
 
 
 def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = False):
