@@ -45,12 +45,14 @@ class PaperType:
 
 # Tooth sizes of a pixel or so: at 0.5-0.7 a light passage or a soft shadow's end broke into
 # single-pixel dots ("digital noise", "an airbrush dot spray"); at about 3 the tooth's mottle
-# replaced the strokes.
+# replaced the strokes. Depths: 1.4 x those of the last version, which won four side-by-sides
+# out of four against them; half of those lost four out of four ("a nearly flat, even off-white
+# like a digital fill").
 PAPER_TYPES = {
-    "smooth": PaperType(0.7, 0.0, 0.0, 0.0, depth=0.03, tooth=0.25),  # bristol
-    "medium": PaperType(0.9, 0.0, 0.0, 0.0, depth=0.05, tooth=0.4),  # ordinary drawing paper
-    "rough": PaperType(1.1, 0.6, 0.0, 0.0, depth=0.08, tooth=0.65),  # charcoal paper
-    "laid": PaperType(0.9, 0.0, 0.9, 5.0, depth=0.05, tooth=0.45),  # Ingres-type laid paper
+    "smooth": PaperType(0.7, 0.0, 0.0, 0.0, depth=0.042, tooth=0.25),  # bristol
+    "medium": PaperType(0.9, 0.0, 0.0, 0.0, depth=0.07, tooth=0.4),  # ordinary drawing paper
+    "rough": PaperType(1.1, 0.6, 0.0, 0.0, depth=0.11, tooth=0.65),  # charcoal paper
+    "laid": PaperType(0.9, 0.0, 0.9, 5.0, depth=0.07, tooth=0.45),  # Ingres-type laid paper
 }
 
 # Display (sRGB) colours of the sheet: off-white, warm cream, and two toned papers for chalk.
