@@ -14,8 +14,9 @@ light passage (d small, p large) darkens only the peaks of the tooth and leaves 
 white, and a dark one (p small) fills the valleys too. The same tooth runs through figure and
 background, so the strokes break on it. Chalk is laid the same way, on the peaks. The bump is
 the paper's section 4.4 relief, 1 - depth x (1 - relief)^2, faded where the charcoal fills the
-paper (times the lightness squared, (1 - d_eff)^2). strength 0 returns the frame as it
-came (a Mix at factor 0), bit for bit.
+paper (times the lightness squared, (1 - d_eff)^2), its depth and the sheet's light varied by
+a slow noise u (depth x (1 -+ UNEVEN_RELIEF), light x (1 - UNEVEN_LIGHT |2u - 1|)): no sheet
+is even. strength 0 returns the frame as it came (a Mix at factor 0), bit for bit.
 """
 
 from __future__ import annotations
@@ -93,8 +94,9 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     Found where the depth or the normal breaks (silhouettes, creases) on a figure; its weight
     follows the figure's tone there (heavy on the shadow side, LOST on the lit side), drawn as
     three light passes offset by a pixel or two and faded in and out by a slow noise, then
-    caught by the tooth, so a faint line breaks into the peaks. One Sobel filter and no blur:
-    on a software compositor each filter or blur costs more than all the Math nodes together."""
+    caught by the tooth, the more the heavier the line. One Sobel filter and no blur: on a
+    software compositor each filter or blur costs more than all the Math nodes together.
+    wobble: the slow noises' channels (the sheet's own tile, already on the frame)."""
     weight = g.input("Edges", default=0.0, min=0.0, max=1.0, description="Contour weight (0: no contour)")
     geometry = g.input("Contour Geometry", "COLOR", default=(0.0, 0.0, 0.0, 1.0),
                        description="The charcoal_contour AOV: view normal x, y and 1 / depth")

@@ -139,8 +139,9 @@ UNEVEN_SIZE = 120.0  # texels: the blur of the sheet's unevenness (patches of ab
 def sheet_wobble(width: int = 512, height: int = 512, seed: int = 0) -> np.ndarray:
     """Three slow periodic noises, uniform in (0, 1), as float32 (height, width, 4): for the
     contour, R about 8 pixels (where its copies wander) and G about 40 pixels (where a line is
-    lost for a stretch, and how wide it is drawn elsewhere); for the sheet, B about 120 pixels
-    (how strongly its relief shows and how light it is, which no real sheet has even); A is 1."""
+    lost for a stretch, and how wide it is drawn elsewhere); for the sheet, B blurred over
+    UNEVEN_SIZE (patches of about 400 pixels: how strongly its relief shows and how light it is,
+    which no real sheet has even); A is 1."""
     width, height, seed = validate.size("width", width), validate.size("height", height), validate.seed(seed)
     wander = _equalised(paper_height(width, height, min(8.0, min(width, height) / 8.0), seed + 101))
     stretch = _equalised(paper_height(width, height, min(40.0, min(width, height) / 8.0), seed + 211))
