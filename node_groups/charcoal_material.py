@@ -141,26 +141,45 @@ def _grain_position(g: Graph, space: str):
                  Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
 
-def _table_line(g: Graph, geometry, wobble):
-    """A ground's table line: the lightness (1 - darkness) of the table's back edge behind the
-    figures, a world line on the ground (table_edge: a x + b y - c, 1 at half the line's width),
-    wavering and pressed unevenly by `wobble` (the jitter's smeared strokes, 0..1): a drawing's
-    setting, not a rendered horizon. Figures in front hide it."""
+def _table_place(g: Graph, geometry):
+    """(offset, side, placed) of a ground's point from the table's back edge: offset, the world
+    line a x + b y - c bowed a little over the frame (1 at half the line's width, > 0 behind
+    it); side, across the frame (0 .. 1); placed, a phase from where the point lies on the
+    ground, so each scene's line differs (a viewer shown six pictures saw "the same template
+    line in every one")."""
     at = g.add("ShaderNodeSeparateXYZ", "Table Position", Vector=geometry["Position"])
     flat = g.add("ShaderNodeCombineXYZ", "Table Point", X=at["X"], Y=at["Y"], Z=1.0)["Vector"]
     offset = g.add("ShaderNodeVectorMath", TABLE_EDGE_NODE, {"operation": "DOT_PRODUCT"}, "Table Edge (a, b, -c)",
                    Vector=flat, Vector_001=(0.0, 1.0, 0.0))["Value"]
-    # Across the frame (0 .. 1): a hand's long line bows a little over its length and is not
-    # ruled; it is lost towards the sheet's sides, a little sooner on the right.
+    # A hand's long line bows a little over its length and is not ruled.
     side = g.add("ShaderNodeSeparateXYZ", "Table Frame Position", Vector=g.add(
         "ShaderNodeTexCoord", "Table Frame Coordinate")["Window"])["X"]
-    # Its phases also follow where the line lies on the ground, so each scene's line differs (a
-    # viewer shown six pictures saw "the same template line in every one").
     placed = g.math("MULTIPLY", g.math("ADD", at["X"], at["Y"], name="Table Place"), 0.9, name="Table Place Phase")
     bow = g.math("MULTIPLY", g.math("SINE", g.math("MULTIPLY_ADD", side, 5.0, placed, name="Table Bow Phase"),
                                     name="Table Bow Wave"), TABLE_BOW, name="Table Bow")
-    wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, g.math("ADD", offset, bow, name="Table Line Bowed"),
-                     name="Table Line Wavers")
+    return g.math("ADD", offset, bow, name="Table Line Bowed"), side, placed
+
+
+def _table_weight(g: Graph):
+    """The table line's weight (driven: 0 where a ground has no line)."""
+    return g.math("MULTIPLY", 1.0, 0.0, name=TABLE_NODE, label="Table line weight")
+
+
+def _off_the_table(g: Graph, shade, bowed, weight):
+    """The shade lifted to open paper past the table's back edge, where there is one: beyond it
+    there is no table for a shadow to fall on (viewers: a cast shadow "pokes up above the table
+    line, which makes no physical sense"). From the line's middle to a half-width past it."""
+    beyond = g.clamp(g.math("SUBTRACT", bowed, 1.0, name="Past The Table"), name="Beyond The Table")
+    on = g.math("GREATER_THAN", weight, 0.0, name="Table Line On")
+    return g.math("MAXIMUM", shade, g.math("MULTIPLY", beyond, on, name="Open Past The Table"), name="Shade On The Table")
+
+
+def _table_line(g: Graph, table, weight, wobble):
+    """A ground's table line: the lightness (1 - darkness) of the table's back edge behind the
+    figures (table: `_table_place`'s), wavering and pressed unevenly by `wobble` (the jitter's
+    smeared strokes, 0..1): a drawing's setting, not a rendered horizon. Figures in front hide it."""
+    bowed, side, placed = table
+    wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, bowed, name="Table Line Wavers")
     across = g.math("ABSOLUTE", g.math("SUBTRACT", wavered, TABLE_WAVER / 2, name="Table Line Centred"),
                     name="Table Line Across")
     on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
@@ -177,7 +196,7 @@ def _table_line(g: Graph, geometry, wobble):
     kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", side, end, name="Table End"), -9.0, 8.6, name="Table Line End"),
                    name="Table Kept")
     darkness = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", on_line, pressure, name="Table Line Pressed"),
-                                         kept, name="Table Line Drawn"), 0.0, name=TABLE_NODE, label="Table line weight")
+                                         kept, name="Table Line Drawn"), weight, name="Table Line Darkness")
     return g.math("SUBTRACT", 1.0, darkness, name="Table Line Lightness")
 
 
@@ -316,6 +335,10 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     normal = _shading_normal(g, geometry)
     shade = _reflected(g, _light_stage(g, light, geometry, normal))
     position = _grain_position(g, space)
+    table = None
+    if light == "shadow" and mode == "strokes":
+        table, table_weight = _table_place(g, geometry), _table_weight(g)
+        shade = _off_the_table(g, shade, table[0], table_weight)
     if mode == "strokes":
         shade, wobble = _jittered(g, shade, position)
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
@@ -340,7 +363,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     if light != "shadow":
         _contour_aov(g, normal)
     if light == "shadow" and mode == "strokes":  # the table line, drawn with the shadows' charcoal
-        drawn = _table_line(g, geometry, wobble)
+        drawn = _table_line(g, table, table_weight, wobble)
         grain = g.math("MULTIPLY", grain, drawn, name="Grain With Table Line")
         rubbed = g.math("MULTIPLY", rubbed, drawn, name="Rubbed With Table Line")
     smudge = g.add("ShaderNodeGroup", SMUDGE_NODE, {"node_tree": Ref("node_group", SMUDGE)},

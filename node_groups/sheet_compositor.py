@@ -32,8 +32,10 @@ LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretche
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
 # (below 1, so even the fullest chalk breaks on the tooth: viewers took solid chalk for
-# "posterized specular highlights").
-CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.6, 0.8, 0.8
+# "posterized specular highlights"). All of it on the tooth, at most 0.6 of it: at 0.6 / 0.8 /
+# 0.8 the highlights were "opaque white strokes with sharp edges, like a digital brush, with no
+# chalk grain"; broken on the peaks, they won a side-by-side from either side (session 8).
+CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 1.0, 0.7, 0.6
 # How much of a line the tooth breaks, by the line's darkness: LINE_TOOTH + LINE_TOOTH_DARK x
 # darkness. A heavy line is the stick dragged over the paper and breaks on it (at 0.3 for every
 # line viewers saw "a smooth dark contour of even thickness all the way round, like a digital

@@ -177,6 +177,40 @@ def test_a_foreign_object_with_the_grounds_name_is_left_alone(bpy_module):
             set(bpy_module.data.materials.keys())) == before
 
 
+def test_no_shadow_is_drawn_past_the_table_line(bpy_module, tmp_path):
+    """A low Sun from the front throws the sphere's shadow far back, past the table's back edge:
+    with the table line drawn, the ground past it is open paper (there is no table there for a
+    shadow to fall on); without a line the same shadow runs on."""
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+
+    scene, sphere = sphere_scene(128, segments=32, rings=16)
+    camera = scene.camera
+    camera.data.type = "PERSP"
+    camera.location = (0.0, -9.0, 6.0)
+    camera.rotation_euler = (1.05, 0.0, 0.0)  # from higher up: the ground behind spreads over more rows
+    bpy_module.ops.object.light_add(type="SUN")
+    sun = bpy_module.context.active_object
+    sun.rotation_euler = sun_rotation_towards((1.0, -1.0, 0.4))  # low, from the front right
+    sun.data.angle = 0.0
+    bpy_module.context.view_layer.update()
+    api.apply([sphere], preset="lightly_shaded", light="sun", sun=sun.name)
+    api.add_ground(scene=scene, table_line=0.0)
+    open_ground = render(tmp_path, "open", scene, samples=2)
+    material = api.add_ground(scene=scene, table_line=1.0)
+    on_table = render(tmp_path, "table", scene, samples=2)
+    a, b, c = api.settings_of(material).table_edge
+    row = round((1.0 - world_to_camera_view(scene, camera, Vector((0.0, c / b, -1.0))).y) * 128)
+    # The ground behind the line (above it in the picture, clear of its bow and waver), left of
+    # the sphere: where the shadow runs back.
+    centre = world_to_camera_view(scene, camera, Vector((-1.2, 0.0, 0.0))).x * 128
+    past = (slice(8, row - 12), slice(0, round(centre)))
+    assert (open_ground[past] < 0.6).sum() > 60  # the long shadow, where nothing stops it
+    assert (on_table[past] < 0.85).sum() <= 3  # past the table's edge: paper
+
+
 def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     """Seen from the side, the ground draws the table's back edge: a line across the picture
     just behind the figure, at the row where that edge projects, hidden by the figure, lifted
