@@ -166,5 +166,8 @@ PRESETS = {
 # Smudged and toon ask less of the tooth: their mid greys, fully caught by a fine tooth, read
 # as "a stippled print" (viewers, round 8); rubbed charcoal fills the tooth's valleys.
 # Every style names its tooth (None: the paper type's), so choosing one after another puts it back.
-STYLE_PAPER = {"light_sketch": {"tooth": None}, "lightly_shaded": {"tooth": None},
-               "chalk": {"colour": "blue_grey", "tooth": None}, "smudged": {"tooth": 0.3}, "toon": {"tooth": 0.3}}
+# Rubbed, the lit side's contour is fainter (lit_line 0.25: it won side-by-sides on the bowl and on
+# the cow from either side, and one of two on the jug; on the other styles no preference held).
+STYLE_PAPER = {"light_sketch": {"tooth": None, "lit_line": 0.5}, "lightly_shaded": {"tooth": None, "lit_line": 0.5},
+               "chalk": {"colour": "blue_grey", "tooth": None, "lit_line": 0.5},
+               "smudged": {"tooth": 0.3, "lit_line": 0.25}, "toon": {"tooth": 0.3, "lit_line": 0.5}}

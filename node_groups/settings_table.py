@@ -284,6 +284,9 @@ PAPER = (
             section="Paper", label="Edges"),
     Setting("edge_weight", "float", 0.75, hard=(0.0, 1.0), flag="--edge-weight",
             help="the contour's darkness on the shadow side", section="Paper", label="Edge Weight"),
+    Setting("lit_line", "float", 0.5, hard=(0.0, 1.0), flag="--lit-line",
+            help="the contour's darkness on the lit side, as a share of the shadow side's (lost and found; 0: lost)",
+            section="Paper", label="Lit Line"),
     Setting("passes", "bool", False, flag="--passes",
             help="register every stage pass (charcoal_shade, _enhanced, _grain, _tone) for compositing; off: only the "
             "passes the sheet reads (each pass costs render time)", section="Paper", label="Stage Passes"),

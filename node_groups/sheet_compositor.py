@@ -25,9 +25,6 @@ from .graph import Graph
 
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
-# The weight of a contour on the lightest side: faint, not gone (viewers, twice: "edges vanish
-# wherever the light hits; a person would have drawn the ellipse").
-LOST = 0.5
 LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretches
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
@@ -94,7 +91,7 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     """Lost-and-found contour darkness from the material's contour AOV (0 where `Edges` is 0).
 
     Found where the depth or the normal breaks (silhouettes, creases) on a figure; its weight
-    follows the figure's tone there (heavy on the shadow side, LOST on the lit side), drawn as
+    follows the figure's tone there (heavy on the shadow side, `Lit Line` of that on the lit side), drawn as
     three light passes offset by a pixel or two and faded in and out by a slow noise, then
     caught by the tooth, the more the heavier the line. One Sobel filter and no blur: on a
     software compositor each filter or blur costs more than all the Math nodes together.
@@ -103,6 +100,10 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     geometry = g.input("Contour Geometry", "COLOR", default=(0.0, 0.0, 0.0, 1.0),
                        description="The charcoal_contour AOV: view normal x, y and 1 / depth")
     shade = g.input("Shade", default=1.0, min=0.0, max=1.0, description="The charcoal_shade AOV: N.L")
+    # Faint on the lit side, not gone (viewers, twice: "edges vanish wherever the light hits; a
+    # person would have drawn the ellipse"); the rubbed style's fainter still (its settings).
+    lit = g.input("Lit Line", default=0.5, min=0.0, max=1.0,
+                  description="The contour's weight on the lit side, as a share of the shadow side's")
     nearness = g.add("CompositorNodeSeparateColor", "Contour Parts", Image=geometry)["Blue"]
     breaks = g.add("CompositorNodeSeparateColor", "Contour Breaks", Image=g.add(
         "CompositorNodeFilter", "Contour Edges", {"charcoal_sobel": True}, "Sobel", Image=geometry, Fac=1.0)["Image"])
@@ -121,7 +122,8 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     # under a light from the front. Lit rims (N.L above FOUND_BELOW + 0.35) lose their line.
     tone = clamp01(g, g.math("MULTIPLY", g.math("SUBTRACT", FOUND_BELOW + 0.35, shade, name="Shade Darkness"),
                              1.0 / 0.35, name="Tone Gain"), "Tone")
-    found = g.math("MULTIPLY", weight, g.math("MULTIPLY_ADD", tone, 1.0 - LOST, LOST, name="Lost Or Found"),
+    found = g.math("MULTIPLY", weight, g.math("MULTIPLY_ADD", tone, g.math("SUBTRACT", 1.0, lit, name="Found Share"), lit,
+                                              name="Lost Or Found"),
                    name="Edge Weight")
     # Weighted where the figure is, then widened a pixel each way, so the line straddles the
     # silhouette (the filters mark only the figure's side), before the passes move it about.

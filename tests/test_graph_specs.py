@@ -118,3 +118,16 @@ def test_settings_round_trip_and_presets():
     s = CharcoalSettings(texture_operator={"kind": "gamma", "gamma": 3.0}, operator="curve", grain_mode="paper")
     assert s.texture_spec().operator.gamma == 3.0  # the paper's section 5: texture and model differ
     assert CharcoalSettings(operator="step", grain_mode="paper").texture_spec().operator.kind == "gamma"
+
+
+def test_every_style_names_its_sheets_own_settings():
+    """Choosing one style after another puts each sheet setting a style has back: every style
+    names the same ones (None: the paper type's), and each is a valid sheet."""
+    from charcoal.node_groups import STYLE_PAPER
+    from charcoal.node_groups.paper_compositor import PaperSettings
+
+    assert set(STYLE_PAPER) == set(PRESETS)
+    for name, paper in STYLE_PAPER.items():
+        assert {"tooth", "lit_line"} <= set(paper), name
+        PaperSettings().updated(**paper)  # raises on a bad value
+    assert STYLE_PAPER["smudged"]["lit_line"] < STYLE_PAPER["lightly_shaded"]["lit_line"]  # rubbed: lit edges fainter

@@ -164,6 +164,13 @@ def test_lost_and_found_contour(bpy_module, tmp_path):
     assert line[dark].mean() > 0.15  # found: drawn on the shadow side
     assert 0.0 < line[lit].mean() <= line[dark].mean() / 3  # lost: faint, not gone
     assert (line[lit] < 0.02).mean() > 0.2  # and broken
+    # lit_line sets the lit side's weight as a share of the shadow side's: half of it, then none.
+    api.add_paper(scene, edges=True, lit_line=0.25)
+    fainter = without - render(tmp_path, "lit_quarter", scene)
+    assert 0.3 < fainter[lit].mean() / line[lit].mean() < 0.7
+    assert fainter[dark].mean() == pytest.approx(line[dark].mean(), rel=0.1)  # the shadow side's as it was
+    api.add_paper(scene, edges=True, lit_line=0.0)
+    assert (without - render(tmp_path, "lit_none", scene))[lit].mean() < 0.1 * line[lit].mean()
     api.add_paper(scene, edges=False)
     assert np.array_equal(render(tmp_path, "off_again", scene), without)
 
