@@ -168,7 +168,8 @@ def _table_weight(g: Graph):
 def _off_the_table(g: Graph, shade, bowed, weight):
     """The shade lifted to open paper past the table's back edge, where there is one: beyond it
     there is no table for a shadow to fall on (viewers: a cast shadow "pokes up above the table
-    line, which makes no physical sense"). From the line's middle to a half-width past it."""
+    line, which makes no physical sense"). Open from a half-width behind the line's (unwavered)
+    middle, fully a half-width further on: the shadow ends under the line."""
     beyond = g.clamp(g.math("SUBTRACT", bowed, 1.0, name="Past The Table"), name="Beyond The Table")
     on = g.math("GREATER_THAN", weight, 0.0, name="Table Line On")
     return g.math("MAXIMUM", shade, g.math("MULTIPLY", beyond, on, name="Open Past The Table"), name="Shade On The Table")
@@ -335,7 +336,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     normal = _shading_normal(g, geometry)
     shade = _reflected(g, _light_stage(g, light, geometry, normal))
     position = _grain_position(g, space)
-    table = None
+    table = table_weight = None
     if light == "shadow" and mode == "strokes":
         table, table_weight = _table_place(g, geometry), _table_weight(g)
         shade = _off_the_table(g, shade, table[0], table_weight)
