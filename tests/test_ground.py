@@ -65,7 +65,10 @@ def test_the_ground_draws_the_cast_and_contact_shadow_and_nothing_else(bpy_modul
     core = shadow & _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
     assert core.sum() > 200
     assert 1.0 - drawn[core].mean() > 0.25
-    assert drawn[core].std() > 0.08  # marks and paper between them, not a flat CG shadow
+    # Marks and paper between them, not a flat CG shadow: hatched, with no underlayer greying the
+    # gaps (0.27 here; 0.22 with the figure's underlayer, the render's own noise about 0.01).
+    assert api.settings_of(ground_material).underlayer == 0.0
+    assert drawn[core].std() > 0.2
     # The contact shadow: a band along the foot of the lit side (no cast shadow there).
     foot = (x > -1.2) & (x < -1.04) & (np.abs(y) < 0.6)
     assert not shadow[foot].any()

@@ -214,9 +214,10 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0):
     # rendered penumbra. So three flat tones with steep steps (GROUND_TONES), their edges made
     # ragged by the tone jitter; no cross-hatching, no per-object turn, no turn with the form
     # (a flat ground's normal, seen from above, would turn every stroke level: viewers saw
-    # "stacked horizontal rectangular smears").
+    # "stacked horizontal rectangular smears"), and no underlayer: its broad, soft field under
+    # the hatching read, in a cow's cast shadow, as "a smooth airbrushed grey with no strokes".
     if settings.grain_mode == "strokes":
-        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=GROUND_JITTER, hatching=0.0,
+        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=GROUND_JITTER, hatching=0.0, underlayer=0.0,
                                     direction_variety=0.0, follow_form=0.0, stroke_angle=GROUND_STROKE_ANGLE)
     edge = table_edge(scene, objects, low) if table_line > 0 else None
     if edge is not None and settings.grain_mode == "strokes":
