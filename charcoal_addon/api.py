@@ -288,6 +288,8 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_li
             raise CharcoalError(f"{name} must be a number in [0, 1], got {value!r}")
     if base.light == "shadow":
         raise CharcoalError("add_ground draws the shadows of figures lit by key, headlight, sun or scene")
+    if changes.get("grain_mode", "strokes") != "strokes":
+        raise CharcoalError("the ground is drawn with strokes (grain mode 'paper' leaves no open ground bare)")
     charcoal_material.check(base)
     charcoal_ground.check(scene, figures, base)
     existing = _material_named(charcoal_ground.GROUND_NAME)  # a linked one is refused here, first

@@ -111,14 +111,20 @@ class CharcoalSettings:
         """The settings that decide which nodes exist and how they link."""
         return (self.light, self.grain_space, self.grain_mode)
 
+    @property
+    def _draws_table_line(self) -> bool:
+        """Whether the material has a table line's nodes: a ground's, with strokes (the paper's
+        exact lookup draws a ground's shadows without one)."""
+        return self.light == "shadow" and self.grain_mode == "strokes"
+
     def socket_values(self) -> dict:
         """{(node name, input socket): value} for every value the settings set in the graph
         (animatable ones included: the value their driver gives)."""
         values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
                   for row in MATERIAL if row.socket
                   and (row.node not in (STROKES_NODE, VARIETY_NODE, JITTER_NODE, SIZE_VARIETY_NODE) or self.grain_mode == "strokes")
-                  and (row.node != TABLE_NODE or self.light == "shadow")}
-        if self.light == "shadow":
+                  and (row.node != TABLE_NODE or self._draws_table_line)}
+        if self._draws_table_line:
             a, b, c = self.table_edge
             values[(TABLE_EDGE_NODE, "Vector_001")] = (a, b, -c)
         # The lookup counts the settings' texels (an oversampled stroke texture spans the same 512).

@@ -39,14 +39,23 @@ def test_only_light_and_grain_space_change_the_material_structure():
     assert signature(material_spec(CharcoalSettings(grain_space="screen"))) != base
 
 
-def test_socket_values_address_real_sockets():
-    spec = material_spec(CharcoalSettings())
-    groups = {"Charcoal Enhance": enhance_spec(), "Charcoal Smudge": smudge_spec()}
-    for (node, socket), _ in CharcoalSettings().socket_values().items():
+@pytest.mark.parametrize("mode", ["strokes", "paper"])
+@pytest.mark.parametrize("space", ["object", "uv", "screen"])
+@pytest.mark.parametrize("light", ["key", "headlight", "sun", "scene", "shadow"])
+def test_socket_values_address_real_sockets(light, space, mode):
+    """Every structure's values land on nodes its material has (a ground under the paper's
+    exact lookup once asked for the table line's nodes, which only strokes draw: a KeyError)."""
+    from charcoal.node_groups.charcoal_strokes import strokes_spec
+
+    settings = CharcoalSettings(light=light, grain_space=space, grain_mode=mode)
+    spec = material_spec(settings)
+    groups = {"Charcoal Enhance": enhance_spec(), "Charcoal Smudge": smudge_spec(), "Charcoal Strokes": strokes_spec()}
+    nodes = {n.name for n in spec.nodes}
+    for (node, socket), _ in settings.socket_values().items():
         if node in groups:
-            assert socket in {s.name for s in groups[node].inputs}, (node, socket)
+            assert node in nodes and socket in {s.name for s in groups[node].inputs}, (node, socket)
         else:
-            assert node in {n.name for n in spec.nodes}, node
+            assert node in nodes, node
 
 
 def test_validator_catches_an_unlinked_output():

@@ -75,6 +75,33 @@ def test_the_ground_draws_the_cast_and_contact_shadow_and_nothing_else(bpy_modul
     assert 1.0 - drawn[foot].mean() > 0.05 + (1.0 - drawn[far].mean())
 
 
+def test_a_ground_under_the_papers_exact_lookup(bpy_module, tmp_path):
+    """Figures drawn with the paper's own lookup (grain mode paper) get a ground too, drawn with
+    strokes: the lookup has no bare paper for the open ground, which stays paper; the cast shadow
+    is drawn. Asking the ground itself for the paper's lookup is refused, leaving the file as it was."""
+    from charcoal.charcoal_addon import api
+
+    scene, cube, sun, _ = _cube_scene(bpy_module)
+    api.apply([cube], grain_mode="paper", light="sun", sun=sun.name)
+    bare = render(tmp_path, "bare", scene, samples=2)
+    before = set(bpy_module.data.objects.keys()), set(bpy_module.data.materials.keys())
+    with pytest.raises(api.CharcoalError, match="strokes") as error:
+        api.add_ground(scene=scene, grain_mode="paper")
+    assert "\n" not in str(error.value)
+    assert (set(bpy_module.data.objects.keys()), set(bpy_module.data.materials.keys())) == before
+    ground_material = api.add_ground(scene=scene)
+    settings = api.settings_of(ground_material)
+    assert (settings.grain_mode, settings.light) == ("strokes", "shadow")
+    drawn = render(tmp_path, "paper_ground", scene, samples=2)
+    x, y = _ground_points()
+    outside = (np.abs(x) > 1.06) | (np.abs(y) > 1.06)
+    core = outside & _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
+    far = outside & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0) & (np.hypot(x, y) > 2.2)
+    assert core.sum() > 200 and far.sum() > 2000
+    assert (np.abs(drawn[far] - bare[far]) <= 2 / 255).mean() >= 0.97  # open ground: paper
+    assert drawn[far].mean() - drawn[core].mean() > 0.15
+
+
 def test_no_contour_on_the_ground(bpy_module, tmp_path):
     """The ground's border and horizon draw no line; the figure keeps its contour."""
     from mathutils import Vector

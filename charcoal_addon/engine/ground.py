@@ -216,11 +216,14 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0):
     # (a flat ground's normal, seen from above, would turn every stroke level: viewers saw
     # "stacked horizontal rectangular smears"), and no underlayer: its broad, soft field under
     # the hatching read, in a cow's cast shadow, as "a smooth airbrushed grey with no strokes".
-    if settings.grain_mode == "strokes":
-        settings = settings.updated(operator="curve", curve=GROUND_TONES, tone_jitter=GROUND_JITTER, hatching=0.0, underlayer=0.0,
-                                    direction_variety=0.0, follow_form=0.0, stroke_angle=GROUND_STROKE_ANGLE)
+    # Always strokes, whatever the figures' grain mode: the paper's exact lookup has no bare paper
+    # for the open ground (its lightest row still carries grains), so it would grain the whole
+    # background.
+    settings = settings.updated(grain_mode="strokes", operator="curve", curve=GROUND_TONES, tone_jitter=GROUND_JITTER,
+                                hatching=0.0, underlayer=0.0, direction_variety=0.0, follow_form=0.0,
+                                stroke_angle=GROUND_STROKE_ANGLE)
     edge = table_edge(scene, objects, low) if table_line > 0 else None
-    if edge is not None and settings.grain_mode == "strokes":
+    if edge is not None:
         settings = settings.updated(table_line=table_line, table_edge=edge)
     else:
         settings = settings.updated(table_line=0.0)
