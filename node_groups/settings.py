@@ -113,8 +113,8 @@ class CharcoalSettings:
 
     @property
     def _draws_table_line(self) -> bool:
-        """Whether the material has a table line's nodes: a ground's, with strokes (the paper's
-        exact lookup draws a ground's shadows without one)."""
+        """Whether the material has a table line's nodes: light shadow with strokes (a ground's
+        always; light shadow with the paper's lookup, set by hand, has none)."""
         return self.light == "shadow" and self.grain_mode == "strokes"
 
     def socket_values(self) -> dict:
