@@ -23,7 +23,7 @@ from .graph import Graph
 from .settings import CharcoalSettings
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_EDGE_NODE, TABLE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -180,6 +180,11 @@ def _table_line(g: Graph, table, weight, wobble):
     figures (table: `_table_place`'s), wavering and pressed unevenly by `wobble` (the jitter's
     smeared strokes, 0..1): a drawing's setting, not a rendered horizon. Figures in front hide it."""
     bowed, side, placed = table
+    # The scene's own ends (driven: settings.table_line_ends): flipped, it runs off on the right.
+    ends = g.add("ShaderNodeSeparateXYZ", "Table Line End Parts", Vector=g.add(
+        "ShaderNodeCombineXYZ", TABLE_ENDS_NODE, label="Runs off right (0/1), lifted at (driven)", X=0.0, Y=0.9556)["Vector"])
+    from_start = g.math("MULTIPLY_ADD", ends["X"], g.math("MULTIPLY_ADD", side, -2.0, 1.0, name="Table Side Flipped"),
+                        side, name="Table Side From Start")
     wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, bowed, name="Table Line Wavers")
     across = g.math("ABSOLUTE", g.math("SUBTRACT", wavered, TABLE_WAVER / 2, name="Table Line Centred"),
                     name="Table Line Across")
@@ -190,12 +195,12 @@ def _table_line(g: Graph, table, weight, wobble):
         0.3, 0.7, name="Table Swell")
     pressure = g.math("MULTIPLY", g.clamp(g.math("MULTIPLY_ADD", wobble, 1.8, -0.1, name="Table Line Pressure"),
                                           name="Table Pressure"), swell, name="Table Pressed")
-    # Off the sheet on the left; lifted raggedly before the right edge.
+    # Off the sheet on one side; lifted raggedly before the other.
     end = g.math("MULTIPLY_ADD", g.math("SINE", g.math("MULTIPLY", placed, 1.7, name="Table End Place"),
                                         name="Table End Wave"), 0.04, g.math("MULTIPLY", wobble, 0.08,
                                                                             name="Table End Waver"), name="Table End Shift")
-    kept = g.clamp(g.math("MULTIPLY_ADD", g.math("ADD", side, end, name="Table End"), -9.0, 8.6, name="Table Line End"),
-                   name="Table Kept")
+    kept = g.clamp(g.math("MULTIPLY", g.math("SUBTRACT", ends["Y"], g.math("ADD", from_start, end, name="Table End"),
+                                             name="Table Left To Lift"), 9.0, name="Table Line End"), name="Table Kept")
     darkness = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", on_line, pressure, name="Table Line Pressed"),
                                          kept, name="Table Line Drawn"), weight, name="Table Line Darkness")
     return g.math("SUBTRACT", 1.0, darkness, name="Table Line Lightness")

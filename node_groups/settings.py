@@ -9,12 +9,14 @@ and `grain_mode` change the graph's structure (`structure()`).
 
 from __future__ import annotations
 
+import math
+
 from dataclasses import asdict, fields, replace
 
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_EDGE_NODE, TABLE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
@@ -127,6 +129,9 @@ class CharcoalSettings:
         if self._draws_table_line:
             a, b, c = self.table_edge
             values[(TABLE_EDGE_NODE, "Vector_001")] = (a, b, -c)
+            runs_off_right, lifted_at = table_line_ends(self.table_edge)
+            values[(TABLE_ENDS_NODE, "X")] = 1.0 if runs_off_right else 0.0
+            values[(TABLE_ENDS_NODE, "Y")] = lifted_at
         # The lookup counts the settings' texels (an oversampled stroke texture spans the same 512).
         values[(ENHANCE_NODE, "Texture Width")] = float(TEXTURE_SIZE)
         values[(ENHANCE_NODE, "Texture Height")] = float(TEXTURE_SIZE)
@@ -140,6 +145,18 @@ class CharcoalSettings:
         elif self.grain_space == "uv":
             values[(MAPPING_NODE, "Scale")] = (self.uv_scale, self.uv_scale, 1.0)
         return values
+
+
+def table_line_ends(table_edge) -> tuple:
+    """(runs off on the right, lifted at): which side of the sheet a table line runs off, and
+    where across the frame (0 .. 1, from the side it runs off) it is lifted on the other; the
+    scene's own, a hash of where its table edge lies. A hand does not start every drawing's line
+    at the same side (viewers shown six pictures: "the same table line in every image, from the
+    left edge to about x 590: a template")."""
+    a, b, c = (float(v) for v in table_edge)
+    spread = math.sin(a * 12.9898 + b * 78.233 + c * 0.3719) * 43758.5453
+    h = spread - math.floor(spread)
+    return h >= 0.5, 0.86 + 0.1 * ((h * 7.31) % 1.0)
 
 
 PRESETS = {

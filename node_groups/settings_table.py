@@ -36,6 +36,7 @@ JITTER_NODE = "Tone Jitter"
 FORM_PLANE_NODE = "Form Plane"  # the shading normal carried into the object grain plane
 TABLE_NODE = "Table Line Weight"  # a ground's: the table's back edge
 TABLE_EDGE_NODE = "Table Edge"
+TABLE_ENDS_NODE = "Table Line Ends"  # which side the line runs off, where it is lifted (from the edge)
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians

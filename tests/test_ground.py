@@ -243,12 +243,14 @@ def test_no_shadow_is_drawn_past_the_table_line(bpy_module, tmp_path):
 
 def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     """Seen from the side, the ground draws the table's back edge: a line across the picture
-    just behind the figure, at the row where that edge projects, hidden by the figure, lifted
-    before the sheet's right edge; none from above, and none at table_line 0."""
+    just behind the figure, at the row where that edge projects, hidden by the figure, running
+    off the sheet on the scene's own side and lifted before the other; none from above, and
+    none at table_line 0."""
     from bpy_extras.object_utils import world_to_camera_view
     from mathutils import Vector
 
     from charcoal.charcoal_addon import api
+    from charcoal.node_groups.settings import table_line_ends
 
     scene, sphere = sphere_scene(160, segments=32, rings=16)
     camera = scene.camera
@@ -276,13 +278,15 @@ def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     sphere = np.hypot(columns + 0.5 - centre[0], rows + 0.5 - centre[1]) < radius - 1.5
     line = (without - drawn) > 0.15
     assert 20 < row < centre[1] + radius  # behind the figure's foot, in the picture
-    left = line[:, 32:int(centre[0] - radius - 2)]  # between the sheet's side and the sphere
+    runs_off_right, _ = table_line_ends(settings.table_edge)
+    # Between the sheet's side it runs off and the sphere.
+    left = line[:, int(centre[0] + radius + 2):128] if runs_off_right else line[:, 32:int(centre[0] - radius - 2)]
     assert left.shape[1] > 8
     # Drawn along the edge's row (give or take its bow and waver, a few pixels), and nowhere else.
     assert left[row - 9:row + 10].any(axis=0).mean() > 0.6
     assert not left[:row - 13].any() and not left[row + 14:].any()
     assert line[sphere].mean() < 0.01  # hidden by the figure in front
-    assert not line[:, -8:].any()  # lifted before the sheet's right edge (it runs off on the left)
+    assert not (line[:, :8] if runs_off_right else line[:, -8:]).any()  # lifted before the other edge
     camera.location, camera.rotation_euler = (0.0, 0.0, 10.0), (0.0, 0.0, 0.0)
     bpy_module.context.view_layer.update()
     assert api.settings_of(api.add_ground(scene=scene, table_line=1.0)).table_line == 0.0  # from above: none
