@@ -156,7 +156,9 @@ def table_line_ends(table_edge) -> tuple:
     a, b, c = (float(v) for v in table_edge)
     spread = math.sin(a * 12.9898 + b * 78.233 + c * 0.3719) * 43758.5453
     h = spread - math.floor(spread)
-    return h >= 0.5, 0.86 + 0.1 * ((h * 7.31) % 1.0)
+    # Lifted late (0.90 .. 0.96): earlier, a line behind a figure near the sheet's side "stops at
+    # the leg and never picks up again, as if masked".
+    return h >= 0.5, 0.90 + 0.06 * ((h * 7.31) % 1.0)
 
 
 PRESETS = {

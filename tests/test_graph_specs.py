@@ -144,14 +144,14 @@ def test_every_style_names_its_sheets_own_settings():
 
 def test_each_scene_has_its_own_table_line_ends():
     """The table line runs off the sheet on either side, by the scene (its table edge), and is
-    lifted before the other edge at 0.86-0.96 of the way across; the same scene keeps its own."""
+    lifted before the other edge at 0.90-0.96 of the way across; the same scene keeps its own."""
     from charcoal.node_groups.settings import table_line_ends
 
     edges = [(0.0, 0.3 + 0.01 * i, 40.0 + 3.7 * i) for i in range(200)]
     ends = [table_line_ends(e) for e in edges]
     share_right = sum(right for right, _ in ends) / len(ends)
     assert 0.3 < share_right < 0.7
-    assert all(0.86 <= lifted <= 0.96 for _, lifted in ends)
+    assert all(0.90 <= lifted <= 0.96 for _, lifted in ends)
     assert len({round(lifted, 3) for _, lifted in ends}) > 50  # not one place for every scene
     assert table_line_ends(edges[7]) == ends[7]
     settings = CharcoalSettings(light="shadow", table_edge=edges[7])
