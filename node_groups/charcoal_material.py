@@ -180,9 +180,10 @@ def _table_line(g: Graph, table, weight, wobble):
     figures (table: `_table_place`'s), wavering and pressed unevenly by `wobble` (the jitter's
     smeared strokes, 0..1): a drawing's setting, not a rendered horizon. Figures in front hide it."""
     bowed, side, placed = table
-    # The scene's own ends (driven: settings.table_line_ends): flipped, it runs off on the right.
+    # The scene's own ends (set with the table edge: settings.table_line_ends): flipped, it runs
+    # off on the right.
     ends = g.add("ShaderNodeSeparateXYZ", "Table Line End Parts", Vector=g.add(
-        "ShaderNodeCombineXYZ", TABLE_ENDS_NODE, label="Runs off right (0/1), lifted at (driven)", X=0.0, Y=0.9556)["Vector"])
+        "ShaderNodeCombineXYZ", TABLE_ENDS_NODE, label="Runs off right (0/1), lifted at (from the table edge)", X=0.0, Y=0.9556)["Vector"])
     from_start = g.math("MULTIPLY_ADD", ends["X"], g.math("MULTIPLY_ADD", side, -2.0, 1.0, name="Table Side Flipped"),
                         side, name="Table Side From Start")
     wavered = g.math("MULTIPLY_ADD", wobble, TABLE_WAVER, bowed, name="Table Line Wavers")
