@@ -17,7 +17,7 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import camera, colour, compat, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
+from .engine import backdrop, camera, colour, compat, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
 from .engine.messages import CharcoalError, info, warn
 
 __all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "add_ground", "remove_ground", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
@@ -122,6 +122,8 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     mat = _material_named(name) or bpy.data.materials.new(name)
     charcoal_material.set_settings(mat, chosen, scene)
     originals.record_view(scene)  # the first apply's settings: remove() puts them back
+    if originals.record_world(scene):  # the drawing on white paper, not on the scene's world
+        backdrop.use_paper_world(scene)
     for obj in meshes:
         originals.record(obj)  # before the slots change; kept from the first apply on
         _assign(obj, mat)
@@ -169,9 +171,11 @@ def _figures(scene) -> list:
 
 
 def _finish_scene(scene) -> None:
-    """The last charcoal object of `scene` gone: its view settings back, the paper and ground off."""
+    """The last charcoal object of `scene` gone: its view settings and world back, the paper and
+    ground off."""
     if not _figures(scene):
         originals.restore_view(scene)
+        originals.restore_world(scene)
         remove_paper(scene)
         charcoal_ground.remove(scene)
 

@@ -33,6 +33,7 @@ def sphere_scene(size=96, ortho_scale=2.4, segments=256, rings=128):
     import bpy
 
     from charcoal.charcoal_addon.batch import scene_setup
+    from charcoal.charcoal_addon.engine import backdrop
 
     scene = scene_setup.empty_scene()
     bpy.ops.mesh.primitive_uv_sphere_add(segments=segments, ring_count=rings, radius=1.0)
@@ -49,7 +50,7 @@ def sphere_scene(size=96, ortho_scale=2.4, segments=256, rings=128):
     scene.render.resolution_percentage = 100
     scene.render.dither_intensity = 0.0
     scene.render.filter_size = 0.5  # keep each pixel's value local for exact comparisons
-    scene_setup.paper_world(scene)
+    backdrop.use_paper_world(scene)
     bpy.context.view_layer.update()
     return scene, sphere
 

@@ -3,10 +3,13 @@ they were before the first apply, through save and reopen, re-applies and shared
 
 import warnings
 
+import numpy as np
 import pytest
 
 from charcoal.charcoal_addon import api
-from charcoal.charcoal_addon.engine import originals
+from charcoal.charcoal_addon.engine import backdrop, originals
+
+from scenes import image_array
 
 pytestmark = pytest.mark.blender
 
@@ -60,13 +63,15 @@ def snapshot(bpy) -> dict:
     # Materials in use: Blender itself drops unused ones (the start-up file's) on save.
     return {"slots": slots, "materials": sorted(m.name for m in bpy.data.materials if m.users),
             "view": (view.view_transform, view.look, round(view.exposure, 6), round(view.gamma, 6),
-                     scene.display_settings.display_device)}
+                     scene.display_settings.display_device),
+            "world": scene.world.name if scene.world else None}
 
 
 def charcoal_leftovers(bpy) -> list:
     return ([m.name for m in bpy.data.materials if api.is_charcoal(m)]
             + [g.name for g in bpy.data.node_groups if "charcoal_version" in g.keys()]
             + [i.name for i in bpy.data.images if any(k in i.keys() for k in originals.IMAGE_KEYS)]
+            + [w.name for w in bpy.data.worlds if backdrop.is_paper_world(w)]
             + [k for o in bpy.data.objects for k in o.keys() if k.startswith("charcoal")]
             + [k for k in bpy.context.scene.keys() if k.startswith("charcoal")])
 
@@ -139,6 +144,45 @@ def test_remove_rejects_bad_input_and_objects_without_charcoal(bpy_module):
         api.remove(["Hero"])
     assert api.remove(meshes(bpy)) == 5  # nothing was on: nothing changes
     assert snapshot(bpy) == before
+
+
+def test_the_drawing_is_on_white_paper_whatever_the_world(bpy_module, tmp_path):
+    # The start-up file's world is a dark grey: a drawing left on it came out on a grey sheet.
+    bpy = bpy_module
+    scene = bpy.context.scene
+    users_world = scene.world
+    assert users_world is not None and max(users_world.color) < 0.1
+    api.apply([bpy.data.objects["Cube"]], preset="lightly_shaded")
+    api.add_paper()
+    assert backdrop.is_paper_world(scene.world)
+    image = image_array(api.render(tmp_path / "cube.png", resolution=(96, 72), samples=1))
+    border = np.concatenate([image[:4].ravel(), image[-4:].ravel(), image[:, :4].ravel(), image[:, -4:].ravel()])
+    assert np.median(border) > 0.85  # the sheet: near white, its tooth and unevenness on it
+    api.remove([bpy.data.objects["Cube"]])
+    assert scene.world == users_world and charcoal_leftovers(bpy) == []
+
+
+def test_a_scene_without_a_world_gets_none_back(bpy_module):
+    bpy = bpy_module
+    scene = bpy.context.scene
+    scene.world = None
+    api.apply([bpy.data.objects["Cube"]])
+    assert backdrop.is_paper_world(scene.world)
+    api.remove([bpy.data.objects["Cube"]])
+    assert scene.world is None and charcoal_leftovers(bpy) == []
+
+
+def test_a_world_chosen_while_charcoal_is_on_stays(bpy_module):
+    bpy = bpy_module
+    scene = bpy.context.scene
+    cube = bpy.data.objects["Cube"]
+    api.apply([cube])
+    backdrop_of_mine = bpy.data.worlds.new("Studio")
+    scene.world = backdrop_of_mine
+    api.apply([cube], preset="toon")  # applying again does not take it away
+    assert scene.world == backdrop_of_mine
+    api.remove([cube])
+    assert scene.world == backdrop_of_mine and charcoal_leftovers(bpy) == []
 
 
 @pytest.fixture

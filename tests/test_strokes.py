@@ -131,6 +131,7 @@ def _mark_width(image: np.ndarray) -> float:
 def _flat_plane(bpy, size: int = SIZE):
     """A plane facing the camera, filling the frame: (scene, plane, camera)."""
     from charcoal.charcoal_addon.batch import scene_setup
+    from charcoal.charcoal_addon.engine import backdrop
 
     scene = scene_setup.empty_scene()
     bpy.ops.mesh.primitive_plane_add(size=20.0, rotation=(math.radians(90), 0.0, 0.0))
@@ -141,7 +142,7 @@ def _flat_plane(bpy, size: int = SIZE):
     camera.location = (0.0, -8.0, 0.0)
     camera.rotation_euler = (math.radians(90), 0.0, 0.0)
     scene.render.resolution_x = scene.render.resolution_y = size
-    scene_setup.paper_world(scene)
+    backdrop.use_paper_world(scene)
     bpy.context.view_layer.update()
     return scene, plane, camera
 

@@ -192,8 +192,6 @@ def run_render_job(job: RenderJob) -> Path:
     if job.resolution is not None:
         scene.render.resolution_x, scene.render.resolution_y = job.resolution
         scene.render.resolution_percentage = 100
-    if built:
-        scene_setup.paper_world(scene)
     if built or scene.camera is None:
         scene_setup.frame_camera(scene, objects, ortho=job.ortho)
     settings = job.settings

@@ -1,4 +1,4 @@
-"""Scenes for `charcoal render`: the built-in default, imported meshes, framing, paper world."""
+"""Scenes for `charcoal render`: the built-in default, imported meshes, framing."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import math
 import bpy
 from mathutils import Vector
 
-from ..engine import compat, output
+from ..engine import output
 from ..engine.messages import CharcoalError, info
 
 IMPORTERS = {
@@ -23,32 +23,6 @@ def empty_scene():
     """The factory scene with every object removed (keeps render settings and world)."""
     bpy.ops.wm.read_homefile(app_template="", use_empty=True)
     return bpy.context.scene
-
-
-def paper_world(scene) -> None:
-    """A white background that lights nothing: the paper behind the drawing.
-
-    The camera sees white (display value 1); every other ray sees black, so with the 'scene'
-    light source only the scene's lights shade the model, as the paper's light at infinity.
-    """
-    world = scene.world or bpy.data.worlds.new("Charcoal Paper")
-    scene.world = world
-    compat.ensure_world_nodes(world)
-    nodes, links = world.node_tree.nodes, world.node_tree.links
-    nodes.clear()
-    white = nodes.new("ShaderNodeBackground")
-    white.inputs["Color"].default_value = (1.0, 1.0, 1.0, 1.0)
-    dark = nodes.new("ShaderNodeBackground")
-    dark.inputs["Color"].default_value = (0.0, 0.0, 0.0, 1.0)
-    path = nodes.new("ShaderNodeLightPath")
-    mix = nodes.new("ShaderNodeMixShader")
-    out = nodes.new("ShaderNodeOutputWorld")
-    links.new(path.outputs["Is Camera Ray"], mix.inputs[0])
-    links.new(dark.outputs[0], mix.inputs[1])
-    links.new(white.outputs[0], mix.inputs[2])
-    links.new(mix.outputs[0], out.inputs["Surface"])
-    for i, node in enumerate((path, white, dark, mix, out)):
-        node.location = (200 * i, 0)
 
 
 def _smooth(obj) -> None:

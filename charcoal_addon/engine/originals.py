@@ -1,7 +1,7 @@
 """Nothing lost: what a scene had before Charcoal, kept in the file until Charcoal comes off.
 
 At the first apply each mesh records its material list, each object its slots' links and its
-own (object-linked) materials, and the scene its view settings. The records are ID properties:
+own (object-linked) materials, and the scene its view settings and its world. The records are ID properties:
 one that points at a material counts as a user of it, so Blender keeps the user's materials
 when the file is saved (an unused material is dropped on save), and the records survive save,
 reopen and undo, with or without the add-on. Applying again, or another style, keeps the first
@@ -14,11 +14,12 @@ import warnings
 
 import bpy
 
-from . import compat
+from . import backdrop, compat
 from .node_builder import VERSION_KEY
 
 RECORD_KEY = "charcoal_originals"  # on meshes and objects
 VIEW_KEY = "charcoal_view"  # on scenes
+WORLD_KEY = "charcoal_world"  # on scenes: the world from before the paper world ({} for none)
 MADE_COMPOSITOR_KEY = "charcoal_made_compositor"  # on scenes: the paper brought the compositor
 VIEW_FIELDS = ("view_transform", "look", "exposure", "gamma")
 # Made by Charcoal: materials with this key, groups with VERSION_KEY, images with these keys.
@@ -53,6 +54,28 @@ def record_view(scene) -> None:
     view = scene.view_settings
     scene[VIEW_KEY] = {**{name: getattr(view, name) for name in VIEW_FIELDS},
                        "display_device": scene.display_settings.display_device}
+
+
+def record_world(scene) -> bool:
+    """Remember the scene's world (or that it had none) unless a first apply already did; True
+    when it is recorded now, so the caller puts the paper world in its place only once (a world
+    the user picks while Charcoal is on stays)."""
+    if WORLD_KEY in scene.keys():
+        return False
+    scene[WORLD_KEY] = {"world": scene.world} if scene.world is not None else {}
+    return True
+
+
+def restore_world(scene) -> bool:
+    """Put back the world recorded at the first apply, unless the user chose another since;
+    False if none was recorded."""
+    if WORLD_KEY not in scene.keys():
+        return False
+    before = scene[WORLD_KEY].get("world")
+    if scene.world is None or backdrop.is_paper_world(scene.world):
+        scene.world = before
+    del scene[WORLD_KEY]
+    return True
 
 
 def record_compositor(scene) -> None:
@@ -150,17 +173,18 @@ def uses_charcoal(obj) -> bool:
     return obj.type == "MESH" and any(_is_charcoal(s.material) for s in obj.material_slots)
 
 
-def purge(kinds=("materials", "node_groups", "images")) -> dict:
-    """Remove Charcoal's materials, node groups and images (of `kinds`) that nothing uses any
-    more; returns how many of each went."""
-    gone = {"materials": 0, "node_groups": 0, "images": 0}
+def purge(kinds=("materials", "node_groups", "images", "worlds")) -> dict:
+    """Remove Charcoal's materials, node groups, images and paper world (of `kinds`) that nothing
+    uses any more; returns how many of each went."""
+    gone = {"materials": 0, "node_groups": 0, "images": 0, "worlds": 0}
     removed = True
     while removed:  # a group inside a group, an image in a group: free them in turn
         removed = False
         for kind, collection, made in (
                 ("materials", bpy.data.materials, _is_charcoal),
                 ("node_groups", bpy.data.node_groups, lambda g: VERSION_KEY in g.keys()),
-                ("images", bpy.data.images, lambda i: any(k in i.keys() for k in IMAGE_KEYS))):
+                ("images", bpy.data.images, lambda i: any(k in i.keys() for k in IMAGE_KEYS)),
+                ("worlds", bpy.data.worlds, backdrop.is_paper_world)):
             if kind not in kinds:
                 continue
             for block in [b for b in collection if b.library is None and made(b) and b.users == 0]:

@@ -102,6 +102,7 @@ def _bench_scene(mesh: str):
     from charcoal.charcoal_addon.engine import compat
 
     from charcoal.charcoal_addon.batch import scene_setup
+    from charcoal.charcoal_addon.engine import backdrop
 
     scene = scene_setup.empty_scene()
     if mesh == "bunny":
@@ -118,7 +119,7 @@ def _bench_scene(mesh: str):
     scene.render.resolution_x, scene.render.resolution_y = 640, 480
     scene.render.engine = compat.eevee_engine()
     scene.eevee.taa_render_samples = 1
-    scene_setup.paper_world(scene)
+    backdrop.use_paper_world(scene)
     scene_setup.frame_camera(scene, objects)
     sun = scene_setup.add_sun(scene)
     triangles = sum(sum(len(p.vertices) - 2 for p in o.data.polygons) for o in objects)
@@ -369,6 +370,7 @@ def bench_temporal(frames_per_turn=72, frames=6, size=192) -> list[dict]:
     from charcoal.charcoal_addon import api
 
     from charcoal.charcoal_addon.batch import scene_setup
+    from charcoal.charcoal_addon.engine import backdrop
     from charcoal.charcoal_addon.batch.render_job import add_turntable
 
     rows = []
@@ -379,7 +381,7 @@ def bench_temporal(frames_per_turn=72, frames=6, size=192) -> list[dict]:
             objects = scene_setup.import_mesh(str(BUNNY))
             scene_setup.weld_and_smooth(objects)
             scene.render.resolution_x = scene.render.resolution_y = size
-            scene_setup.paper_world(scene)
+            backdrop.use_paper_world(scene)
             scene_setup.frame_camera(scene, objects)
             sun = scene_setup.add_sun(scene)
             api.apply(objects, preset="lightly_shaded", light="sun", sun=sun.name, grain_space=space)
