@@ -20,7 +20,7 @@ from ..node_groups.paper_compositor import PaperSettings
 from .engine import backdrop, camera, colour, compat, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
 from .engine.messages import CharcoalError, info, warn
 
-__all__ = ["CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "add_ground", "remove_ground", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
+__all__ = ["usable_name", "CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "add_ground", "remove_ground", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
 
 DEFAULT_NAME = "Charcoal"
 
@@ -53,15 +53,31 @@ def _settings(settings=None, preset=None, changes=None) -> CharcoalSettings:
         raise CharcoalError(str(error)) from None
 
 
-def _meshes(objects) -> list:
+def _objects(objects) -> list:
+    """One object, a list of them, or None (the selected ones), as a list; CharcoalError else."""
     if objects is None:
         objects = bpy.context.selected_objects
     if isinstance(objects, bpy.types.Object):
-        objects = [objects]
-    meshes = []
+        return [objects]
+    if isinstance(objects, (str, bytes)) or not hasattr(objects, "__iter__"):
+        raise CharcoalError(f"objects must be Blender objects (one, or a list of them), got {objects!r}")
+    objects = list(objects)
     for obj in objects:
         if not isinstance(obj, bpy.types.Object):
             raise CharcoalError(f"objects must be Blender objects, got {obj!r}")
+    return objects
+
+
+def _charcoal_material(material):
+    """`material` if it is a Charcoal material; CharcoalError naming it else."""
+    if not isinstance(material, bpy.types.Material) or not charcoal_material.is_charcoal(material):
+        raise CharcoalError(f"{getattr(material, 'name', material)!r} is not a Charcoal material")
+    return material
+
+
+def _meshes(objects) -> list:
+    meshes = []
+    for obj in _objects(objects):
         if obj.type != "MESH":
             info(f"skipped {obj.name!r}: a {obj.type.lower()}, not a mesh")
         elif obj.data.library is not None:
@@ -84,7 +100,10 @@ def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> 
         bpy.context.view_layer.update()  # scripts may have moved things since the last update
         plane, scale = camera.object_grain_plane(scene, meshes[0])
         zoom = camera.pixels_per_unit(scene, meshes[0].matrix_world.translation)
-        settings = settings.updated(object_plane=plane, object_scale=scale, zoom_reference=zoom)
+        try:
+            settings = settings.updated(object_plane=plane, object_scale=scale, zoom_reference=zoom)
+        except ValueError as error:  # a zero scale, a camera at the object: no size to give strokes
+            raise CharcoalError(f"{meshes[0].name!r} cannot be sized from the camera ({error})") from None
     return settings
 
 
@@ -104,7 +123,21 @@ def _material_named(name: str):
     mat = bpy.data.materials.get(name)
     if mat is not None and mat.library is not None:
         raise CharcoalError(f"material {name!r} is linked from {mat.library.filepath}: left untouched")
+    if mat is not None and not charcoal_material.is_charcoal(mat):
+        # The file's own material of that name: Charcoal's nodes would replace the user's.
+        raise CharcoalError(f"material {name!r} is the file's own, not a Charcoal one: left untouched "
+                            f"(give Charcoal another name)")
     return mat
+
+
+def usable_name(name: str = DEFAULT_NAME) -> str:
+    """`name`, or where the file's own material holds it, the first of "<name> 2", "<name> 3", ...
+    that is free or Charcoal's (the panel's Apply uses it: a user's "Charcoal" stays theirs)."""
+    for candidate in [name] + [f"{name} {n}" for n in range(2, 1000)]:
+        existing = bpy.data.materials.get(candidate)
+        if existing is None or (existing.library is None and charcoal_material.is_charcoal(existing)):
+            return candidate
+    raise CharcoalError(f"no free material name like {name!r}")
 
 
 def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=None, **changes):
@@ -137,19 +170,11 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
 def apply_each(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=None, **changes) -> list:
     """Like apply(), but one material per object ("<name>.<object>"), for per-object styles."""
     meshes = _meshes(objects)
+    if not isinstance(name, str):
+        raise CharcoalError(f"material name must be text of 1 to 63 bytes, got {name!r}")
+    for obj in meshes:  # every name is checked before the first object changes
+        _material_named(f"{name}.{obj.name}")
     return [apply([o], settings, preset=preset, name=f"{name}.{o.name}", scene=scene, **changes) for o in meshes]
-
-
-def _objects(objects) -> list:
-    if objects is None:
-        objects = bpy.context.selected_objects
-    if isinstance(objects, bpy.types.Object):
-        objects = [objects]
-    objects = list(objects)
-    for obj in objects:
-        if not isinstance(obj, bpy.types.Object):
-            raise CharcoalError(f"objects must be Blender objects, got {obj!r}")
-    return objects
 
 
 def _take_off(obj) -> bool:
@@ -185,10 +210,13 @@ def remove(objects=None, *, scene=None) -> int:
     apply. When the scene has no charcoal object left its view transform, look, exposure and
     gamma come back and the paper comes off; Charcoal's materials, node groups and images that
     nothing uses are removed. Returns how many objects were restored."""
-    scene = scene or bpy.context.scene
+    scene = _scene(scene)
     objects = _objects(objects)
     count = sum(_take_off(obj) for obj in objects)
-    _finish_scene(scene)
+    # Every scene the objects are in (remove() names objects, not scenes), and the one given.
+    scenes = [scene] + [s for o in objects for s in o.users_scene if s != scene]
+    for each in dict.fromkeys(scenes):
+        _finish_scene(each)
     originals.purge()
     return count
 
@@ -212,9 +240,8 @@ def remove_all() -> int:
 
 def configure(material, scene=None, **changes) -> CharcoalSettings:
     """Change settings of a Charcoal material in place; returns the new settings."""
-    if not charcoal_material.is_charcoal(material):
-        raise CharcoalError(f"{getattr(material, 'name', material)!r} is not a Charcoal material")
-    scene = scene or bpy.context.scene
+    _charcoal_material(material)
+    scene = _scene(scene)
     try:
         settings = charcoal_material.read_settings(material).updated(**changes).with_pinned_texture()
     except ValueError as error:
@@ -261,6 +288,7 @@ def remove_paper(scene=None) -> bool:
         originals.restore_compositor(scene)
         if not any(charcoal_paper.read_settings(s) for s in bpy.data.scenes):
             charcoal_paper.remove_handler()  # 4.2's render_pre refresh: no paper left to refresh
+            charcoal_paper.restore_viewports()
     return removed
 
 
@@ -282,6 +310,8 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_li
     if material is None:
         material = next((s.material for o in figures for s in o.material_slots
                          if charcoal_material.is_charcoal(s.material)), None)
+    else:
+        _charcoal_material(material)
     base = charcoal_material.read_settings(material) if material is not None else CharcoalSettings()
     try:
         base = base.updated(**changes)
@@ -296,12 +326,14 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_li
         raise CharcoalError("the ground is drawn with strokes (grain mode 'paper' leaves no open ground bare)")
     charcoal_material.check(base)
     charcoal_ground.check(scene, figures, base)
-    existing = _material_named(charcoal_ground.GROUND_NAME)  # a linked one is refused here, first
-    if existing is not None and not charcoal_material.is_charcoal(existing):
-        raise CharcoalError(f"a material named {charcoal_ground.GROUND_NAME!r} is not Charcoal's: rename it first")
+    existing = _material_named(charcoal_ground.GROUND_NAME)  # a linked one or the user's own is refused here, first
     ground, settings = charcoal_ground.add(scene, figures, base, float(contact), float(table_line))
-    # The ground's own grain plane (strokes in the picture plane), as apply() lays a figure's.
-    settings = _resolve_grain_space(settings, [ground], {}, scene)
+    try:
+        # The ground's own grain plane (strokes in the picture plane), as apply() lays a figure's.
+        settings = _resolve_grain_space(settings, [ground], {}, scene)
+    except CharcoalError:
+        charcoal_ground.remove(scene)  # no half-made ground left behind
+        raise
     mat = existing or bpy.data.materials.new(charcoal_ground.GROUND_NAME)
     charcoal_material.set_settings(mat, settings, scene)
     ground.data.materials.clear()
@@ -318,17 +350,17 @@ def remove_ground(scene=None) -> bool:
 
 def paper_settings(scene=None):
     """The scene's PaperSettings, or None without paper."""
-    return charcoal_paper.read_settings(scene or bpy.context.scene)
+    return charcoal_paper.read_settings(_scene(scene))
 
 
 def settings_of(material) -> CharcoalSettings:
     """The Charcoal material's settings as they stand now (keys and drivers included)."""
-    return charcoal_material.read_settings(material)
+    return charcoal_material.read_settings(_charcoal_material(material))
 
 
 def is_charcoal(material) -> bool:
     """True for a material that Charcoal made (any version)."""
-    return charcoal_material.is_charcoal(material)
+    return isinstance(material, bpy.types.Material) and charcoal_material.is_charcoal(material)
 
 
 MIN_SIDE, MAX_SIDE = 16, 16384  # pixels a side: the command line and render() agree
@@ -348,7 +380,7 @@ def check_resolution(resolution) -> tuple:
 
 def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE") -> Path:
     """Render the scene's camera view to a PNG at `filepath` with EEVEE (or 'CYCLES')."""
-    scene = scene or bpy.context.scene
+    scene = _scene(scene)
     # Everything is checked before the scene is touched.
     if scene.camera is None:
         raise CharcoalError(f"scene {scene.name!r} has no camera to render from")
@@ -387,9 +419,15 @@ def render(filepath, *, scene=None, resolution=None, samples=None, engine="EEVEE
 
 
 def _render_still(scene, path: Path) -> None:
+    # The scene's own output path comes back: left on the temporary name, the next F12 or
+    # farm render of the file would write there.
+    kept = (scene.render.filepath, scene.render.use_file_extension)
     scene.render.filepath = str(path)
     scene.render.use_file_extension = True  # the name already ends in .png: nothing is added
-    bpy.ops.render.render(write_still=True, scene=scene.name)
+    try:
+        bpy.ops.render.render(write_still=True, scene=scene.name)
+    finally:
+        scene.render.filepath, scene.render.use_file_extension = kept
 
 
 def check_output(filepath, *, create=True) -> Path:
@@ -404,7 +442,7 @@ def check_output(filepath, *, create=True) -> Path:
 
 def check_geometry(scene=None) -> None:
     """CharcoalError naming the first mesh to render with non-finite vertex coordinates."""
-    scene = scene or bpy.context.scene
+    scene = _scene(scene)
     shown = [o for o in scene.objects if o.type == "MESH" and not o.hide_render]
     if scene == bpy.context.scene:  # the evaluated meshes: shape keys and modifiers applied
         depsgraph = bpy.context.evaluated_depsgraph_get()

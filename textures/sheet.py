@@ -83,6 +83,9 @@ def _check(width, height, kind, coarseness, seed) -> tuple:
     spec = paper_type(kind)
     coarseness = spec.coarseness if coarseness is None else coarseness
     # The coarse octave is 3.5 x wider: it must still fit the tile several times.
+    if min(width, height) < 10:  # else the range below is empty and its message reads [0.5, 0.15]
+        raise ValueError(f"a paper tile must be at least 10 pixels a side (the tooth is at most a "
+                         f"twentieth of it), got {width} x {height}")
     coarseness = validate.number("coarseness", coarseness, 0.5, min(width, height) / 20.0)
     return width, height, spec, coarseness, validate.seed(seed)
 

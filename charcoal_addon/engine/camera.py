@@ -28,8 +28,12 @@ def pixels_per_unit(scene, point) -> float:
         extent = data.ortho_scale
     else:
         depth = -(camera.matrix_world.inverted() @ point).z
+        if depth < data.clip_start:
+            # Behind the camera or at it (an object off-screen when applied): its distance, so
+            # the strokes get a size it could be seen at, not one from a depth of nearly zero.
+            depth = max((point - camera.matrix_world.translation).length, data.clip_start, 1e-6)
         sensor = data.sensor_height if data.sensor_fit == "VERTICAL" else data.sensor_width
-        extent = max(depth, 1e-6) * sensor / data.lens
+        extent = depth * sensor / data.lens
     return pixels / extent
 
 

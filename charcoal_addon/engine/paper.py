@@ -19,7 +19,7 @@ from . import compat, images
 from .camera import frame_size
 from .messages import CharcoalError
 from .node_builder import ensure_group
-from .sheet import wire_passes
+from .sheet import remove_made_aovs, wire_passes
 
 SETTINGS_KEY = "charcoal_paper_settings"  # not "charcoal_paper": that is the PropertyGroup
 FRAME_IMAGE = "Charcoal Paper Frame"
@@ -150,17 +150,44 @@ def remove(scene) -> bool:
             tree.links.new(source, target)
     if SETTINGS_KEY in scene:
         del scene[SETTINGS_KEY]
+    remove_made_aovs(scene)
     return True
 
 
+VIEWPORTS_KEY = "charcoal_viewport_compositor"  # on screens: "area/space" indices the paper turned on
+
+
+def _view_spaces(screen):
+    for a, area in enumerate(screen.areas):
+        for s, space in enumerate(area.spaces):
+            if space.type == "VIEW_3D" and compat.has_viewport_compositor(space.shading):
+                yield f"{a}/{s}", space
+
+
 def show_in_viewports() -> int:
-    """Turn on the viewport compositor (camera view) in every 3D view; returns how many."""
+    """Turn on the viewport compositor (camera view) in every 3D view, noting on the screen the
+    ones that were off; returns how many views show it."""
     count = 0
     for screen in bpy.data.screens:
-        for area in screen.areas:
-            for space in area.spaces:
-                if space.type == "VIEW_3D" and compat.has_viewport_compositor(space.shading):
-                    if space.shading.use_compositor == "DISABLED":
-                        space.shading.use_compositor = "CAMERA"
-                    count += 1
+        turned = set(json.loads(screen.get(VIEWPORTS_KEY, "[]")))
+        for place, space in _view_spaces(screen):
+            if space.shading.use_compositor == "DISABLED":
+                space.shading.use_compositor = "CAMERA"
+                turned.add(place)
+            count += 1
+        if turned:
+            screen[VIEWPORTS_KEY] = json.dumps(sorted(turned))
+    return count
+
+
+def restore_viewports() -> int:
+    """Turn the viewport compositor off again in the views the paper turned it on in (the last
+    paper of the file gone); returns how many."""
+    count = 0
+    for screen in bpy.data.screens:
+        turned = set(json.loads(screen.pop(VIEWPORTS_KEY, "[]")))
+        for place, space in _view_spaces(screen):
+            if place in turned and space.shading.use_compositor == "CAMERA":
+                space.shading.use_compositor = "DISABLED"
+                count += 1
     return count

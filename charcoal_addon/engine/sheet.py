@@ -11,6 +11,8 @@ links them into the group. The Render Layers node must be in the same tree as th
 
 from __future__ import annotations
 
+import json
+
 from ...node_groups.charcoal_material import AOVS, CONTOUR_AOV
 
 AOV_TYPES = {**{name: "VALUE" for name in AOVS}, CONTOUR_AOV: "COLOR"}  # the material writes them
@@ -24,6 +26,29 @@ def needed_aovs(settings) -> list:
         return list(AOV_TYPES)
     names = [CHALK_AOV] if settings.chalk_amount > 0 else []
     return names + ([CONTOUR_AOV, SHADE_AOV] if settings.edges else [])
+
+
+MADE_AOVS_KEY = "charcoal_made_aovs"  # on scenes: the AOVs the paper listed (JSON [[layer, name], ...])
+
+
+def record_made_aovs(scene, view_layer, added) -> None:
+    """Note the AOVs the paper added to `view_layer`, so taking the paper off takes them away."""
+    made = json.loads(scene.get(MADE_AOVS_KEY, "[]"))
+    made += [[view_layer.name, name] for name in added if [view_layer.name, name] not in made]
+    if made:
+        scene[MADE_AOVS_KEY] = json.dumps(made)
+
+
+def remove_made_aovs(scene) -> int:
+    """Take the AOVs the paper added off the scene's view layers; returns how many went."""
+    gone = 0
+    for layer_name, name in json.loads(scene.pop(MADE_AOVS_KEY, "[]")):
+        view_layer = scene.view_layers.get(layer_name)
+        aov = next((a for a in view_layer.aovs if a.name == name), None) if view_layer is not None else None
+        if aov is not None:
+            view_layer.aovs.remove(aov)
+            gone += 1
+    return gone
 
 
 def ensure_aovs(view_layer, names) -> list:
@@ -59,7 +84,7 @@ def wire_passes(scene, tree, node, settings) -> bool:
     if layers is None:
         return False
     view_layer = scene.view_layers.get(layers.layer) or scene.view_layers[0]
-    ensure_aovs(view_layer, needed_aovs(settings))
+    record_made_aovs(scene, view_layer, ensure_aovs(view_layer, needed_aovs(settings)))
     inputs = {CHALK_AOV: "Chalk", **({CONTOUR_AOV: "Contour Geometry", SHADE_AOV: "Shade"} if settings.edges else {})}
     linked = False
     for name, socket in inputs.items():

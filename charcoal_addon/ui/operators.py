@@ -76,7 +76,7 @@ class CHARCOAL_OT_apply_material(_Polled, bpy.types.Operator):
         kwargs = {"preset": self.preset} if self.preset != "NONE" else (
             {"settings": api.settings_of(current)} if current else {})
         if self.shared:
-            name = current.name if current and self.preset == "NONE" else api.DEFAULT_NAME
+            name = current.name if current and self.preset == "NONE" else api.usable_name()
             materials = [api.apply(meshes, name=name, **kwargs)]
         else:
             materials = api.apply_each(meshes, **kwargs)
