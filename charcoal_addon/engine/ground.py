@@ -44,6 +44,7 @@ GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 TABLE_LINE = 0.85  # its darkness by default
+TABLE_TONE = 0.5  # the open table around the figures, hatched to tone 0.8 at most by default
 # Radians: the overhead light's spread, how far the contact shadow reaches. Narrow: at 0.8 the
 # contact shadow's wide penumbra ended in "a wide spray of loose dots" (the steps of GROUND_TONES
 # over a slow gradient); 0.25 won a side-by-side comparison on two scenes (session 7).
@@ -201,9 +202,10 @@ def table_edge(scene, objects, z: float):
     return (away.x / half_width, away.y / half_width, back / half_width)
 
 
-def add(scene, objects, settings, contact: float, table_line: float = 0.0):
+def add(scene, objects, settings, contact: float, table_line: float = 0.0, table_tone: float = 0.0):
     """The ground under `objects`; returns (ground object, the settings for its material).
-    table_line: how dark the table's back edge is drawn (0: none)."""
+    table_line: how dark the table's back edge is drawn (0: none); table_tone: how much the open
+    table around the figures is hatched (0: bare paper)."""
     check(scene, objects, settings)
     centre, radius, low = figures_bounds(objects)
     sun = shadow_light(scene, settings)
@@ -227,6 +229,7 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0):
         settings = settings.updated(table_line=table_line, table_edge=edge)
     else:
         settings = settings.updated(table_line=0.0)
+    settings = settings.updated(table_tone=table_tone, table_around=(centre.x, centre.y, radius))
     return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
 
 
