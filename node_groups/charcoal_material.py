@@ -23,7 +23,7 @@ from .graph import Graph
 from .settings import CharcoalSettings
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_AROUND_NODE, TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, TABLE_TONE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -51,10 +51,10 @@ AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone"
 # (0 on the background and on a ground, which has no contour). One pass instead of Blender's
 # Normal and Z passes, which cost more render time.
 CONTOUR_AOV = "charcoal_contour"
-# A ground's open table: toned fully within TABLE_TONE_NEAR figure radii of where they stand,
-# fading out over TABLE_TONE_SPAN more; pressed in patches (the regions' noise times the gain) and
-# broken finely (the jitter's strokes times the gain).
-TABLE_TONE_NEAR, TABLE_TONE_SPAN, TABLE_PRESSURE_GAIN, TABLE_BREAK_GAIN = 0.5, 1.3, 4.0, 4.0
+# A ground's open table: its shade held at OPEN_TABLE_SHADE (the ground's curve draws it as the
+# table's tone) within TABLE_TONE_NEAR of an ellipse of TABLE_TONE_ELLIPSE half-sides about the
+# frame's middle (window coordinates), back to 1 over TABLE_TONE_SPAN more.
+OPEN_TABLE_SHADE, TABLE_TONE_ELLIPSE, TABLE_TONE_NEAR, TABLE_TONE_SPAN = 0.97, (0.5, 0.6), 0.45, 0.6
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -170,51 +170,35 @@ def _table_weight(g: Graph):
 
 
 def _off_the_table(g: Graph, shade, bowed, weight):
-    """(shade, past): the shade lifted to open paper past the table's back edge, where there is
-    one: beyond it there is no table for a shadow to fall on (viewers: a cast shadow "pokes up
-    above the table line, which makes no physical sense"). Open from a half-width behind the
-    line's (unwavered) middle, fully a half-width further on: the shadow ends under the line.
-    past: 0 on the table, 1 beyond it."""
+    """The shade lifted to open paper past the table's back edge, where there is one: beyond it
+    there is no table for a shadow to fall on (viewers: a cast shadow "pokes up above the table
+    line, which makes no physical sense"). Open from a half-width behind the line's (unwavered)
+    middle, fully a half-width further on: the shadow ends under the line."""
     beyond = g.clamp(g.math("SUBTRACT", bowed, 1.0, name="Past The Table"), name="Beyond The Table")
     on = g.math("GREATER_THAN", weight, 0.0, name="Table Line On")
-    past = g.math("MULTIPLY", beyond, on, name="Open Past The Table")
-    return g.math("MAXIMUM", shade, past, name="Shade On The Table"), past
+    return g.math("MAXIMUM", shade, g.math("MULTIPLY", beyond, on, name="Open Past The Table"), name="Shade On The Table")
 
 
-def _open_table(g: Graph, enhanced, geometry, regions, wobble, past):
-    """The enhanced shade with the open table around the figures hatched lightly: at most the
-    paper light less `table_tone`'s depth, full within TABLE_TONE_NEAR figure radii of where they
-    stand, gone TABLE_TONE_SPAN radii further out, pressed harder and lighter in patches (the
-    stroke regions' noise), and none past the table's back edge. Never lighter than the shade
-    (the shadows keep their tones). Viewers shown the same drawing with and without it preferred
-    the toned table three times of three from either side: "an artist blocking in the table
-    surface"; bare, "a rendered shape with a sketch filter, set on a blank sheet"."""
-    at = g.add("ShaderNodeSeparateXYZ", "Open Table Position", Vector=geometry["Position"])
-    around = g.add("ShaderNodeSeparateXYZ", "Table Around Parts", Vector=g.add(
-        "ShaderNodeCombineXYZ", TABLE_AROUND_NODE, label="Figures at x, y; 1 / their radius (from the ground)",
-        X=0.0, Y=0.0, Z=1.0)["Vector"])
-    dx = g.math("SUBTRACT", at["X"], around["X"], name="Table Off X")
-    dy = g.math("SUBTRACT", at["Y"], around["Y"], name="Table Off Y")
-    away = g.math("MULTIPLY", g.math("SQRT", g.math("MULTIPLY_ADD", dx, dx, g.math("MULTIPLY", dy, dy, name="Table Off Y2"),
-                                                    name="Table Off Squared"), name="Table Off"), around["Z"],
-                  name="Table Radii Away")
-    near = g.clamp(g.math("MULTIPLY_ADD", away, -1.0 / TABLE_TONE_SPAN, 1.0 + TABLE_TONE_NEAR / TABLE_TONE_SPAN,
-                          name="Table Tone Fades"), name="Table Tone Near")
-    pressure = g.clamp(g.math("MULTIPLY_ADD", g.add("ShaderNodeSeparateColor", "Table Pressure Noise", Color=regions)["Green"],
-                              TABLE_PRESSURE_GAIN, 0.85 - 0.5 * TABLE_PRESSURE_GAIN, name="Table Pressure Patches"),
-                       name="Table Pressure Here")
-    # Broken along the strokes by the jitter's smeared strokes (fine), as a stick dragged lightly
-    # over the table: unbroken, the table's light tone was "fat dark dashes".
-    broken = g.clamp(g.math("MULTIPLY_ADD", wobble, TABLE_BREAK_GAIN, 1.0 - 0.5 * TABLE_BREAK_GAIN,
-                            name="Table Tone Broken"), name="Table Tone Breaks")
-    amount = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", near, pressure, name="Table Tone Pressed"), broken, name="Table Tone Pressed Broken"),
-                    g.math("SUBTRACT", 1.0, past, name="On The Table"), name="Table Tone Amount")
-    tone = g.add("ShaderNodeSeparateXYZ", "Table Tone Parts", Vector=g.add(
-        "ShaderNodeCombineXYZ", TABLE_TONE_NODE, label="Paper light, depth of the table's tone (from table_tone)",
-        X=1.0, Y=0.0)["Vector"])
-    cap = g.math("MULTIPLY_ADD", amount, g.math("MULTIPLY", tone["Y"], -1.0, name="Table Tone Down"), tone["X"],
-                 name="Table Light Here")
-    return g.math("MINIMUM", enhanced, cap, name="Enhanced With Table Tone")
+def _open_table(g: Graph, shade):
+    """The shade of the open table held just under 1 (OPEN_TABLE_SHADE) in the middle of the
+    frame, back to 1 towards its edges (an ellipse, TABLE_TONE_NEAR .. + TABLE_TONE_SPAN of its
+    half-sides): the ground's curve draws that band as the table's light tone (ground.py,
+    `table_tone`), and the tone jitter, moving the shade across the band's end, cuts it into
+    broken strokes that thin out towards the frame's edges. Never lighter than the shade: the
+    shadows keep their tones. Viewers shown the same drawing with the table bare and toned
+    preferred the toned table three times of three from either side ("an artist blocking in the
+    table surface"; bare: "a rendered shape with a sketch filter, set on a blank sheet"); faded
+    by the distance from the figures on the table instead, it reached the near corners of the
+    frame as "speckle, dirt"."""
+    frame = g.add("ShaderNodeSeparateXYZ", "Open Table Frame", Vector=g.add("ShaderNodeTexCoord", "Open Table Coordinate")["Window"])
+    across = g.math("DIVIDE", g.math("SUBTRACT", frame["X"], 0.5, name="Table Frame X"), TABLE_TONE_ELLIPSE[0], name="Table Across")
+    up = g.math("DIVIDE", g.math("SUBTRACT", frame["Y"], 0.5, name="Table Frame Y"), TABLE_TONE_ELLIPSE[1], name="Table Up")
+    out = g.math("SQRT", g.math("MULTIPLY_ADD", across, across, g.math("MULTIPLY", up, up, name="Table Up Squared"),
+                                name="Table Out Squared"), name="Table Out")
+    fade = g.clamp(g.math("MULTIPLY_ADD", out, 1.0 / TABLE_TONE_SPAN, -TABLE_TONE_NEAR / TABLE_TONE_SPAN,
+                          name="Table Tone Fades"), name="Table Tone Faded")
+    held = g.math("MULTIPLY_ADD", fade, 1.0 - OPEN_TABLE_SHADE, OPEN_TABLE_SHADE, name="Open Table Shade")
+    return g.math("MINIMUM", shade, held, name="Shade With Open Table")
 
 
 def _table_line(g: Graph, table, weight, wobble):
@@ -337,17 +321,12 @@ def _octaves(g: Graph, octave):
     return scale, blend
 
 
-def _stroke_regions(g: Graph, position):
-    """A slow noise over the grain (REGION_PIXELS across): each region's stroke direction and size."""
-    return g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
-                 Vector=position, Scale=1.0 / REGION_PIXELS, Detail=0.0)["Color"]
-
-
-def _strokes(g: Graph, space: str, enhance, enhanced, position, regions, one_direction: bool = False):
-    """The stroke texture at two octaves of the surface, and the Charcoal Strokes group drawing
-    the enhanced shade `enhanced`. one_direction: no regions of the other direction (a ground's
-    cast shadows, hatched one way)."""
+def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = False):
+    """The stroke texture at two octaves of the surface, and the Charcoal Strokes group.
+    one_direction: no regions of the other direction (a ground's cast shadows, hatched one way)."""
     stroke_position = enhance["Stroke Position"]
+    regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
+                    Vector=position, Scale=1.0 / REGION_PIXELS, Detail=0.0)["Color"]
     size = _size_by_region(g, regions)
     # Object grain follows the zoom; screen and UV grain keep one scale (only the regions' sizes).
     octave = g.math("ADD", _zoom_octave(g), size, name="Octave Here") if space == "object" else size
@@ -359,7 +338,7 @@ def _strokes(g: Graph, space: str, enhance, enhanced, position, regions, one_dir
                        Vector=at) for name, at in zip(STROKE_IMAGE_NODES[:2], (near_at, far_at)))
     return g.add("ShaderNodeGroup", STROKES_NODE, {"node_tree": Ref("node_group", STROKES)},
                  Near=near["Color"], Far=far["Color"], **{
-                     "Enhanced Shade": enhanced, "Near Rubbed": near["Alpha"],
+                     "Enhanced Shade": enhance["Enhanced Shade"], "Near Rubbed": near["Alpha"],
                      "Far Rubbed": far["Alpha"], "Octave Blend": blend, "Region": regions,
                      "Following Form": 1.0 if one_direction else enhance["Following Form"]})
 
@@ -392,7 +371,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     table = table_weight = None
     if light == "shadow" and mode == "strokes":
         table, table_weight = _table_place(g, geometry), _table_weight(g)
-        shade, past = _off_the_table(g, shade, table[0], table_weight)
+        shade = _off_the_table(g, _open_table(g, shade), table[0], table_weight)
     if mode == "strokes":
         shade, wobble = _jittered(g, shade, position)
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
@@ -410,11 +389,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
                       "CET", Vector=enhance["Lookup"])
         grain, rubbed, smudge_shade = image["Color"], image["Color"], enhance["Enhanced Shade"]
     else:
-        regions = _stroke_regions(g, position)
-        enhanced = enhance["Enhanced Shade"]
-        if table is not None:  # a ground: the open table around the figures, lightly hatched
-            enhanced = _open_table(g, enhanced, geometry, regions, wobble, past)
-        strokes = _strokes(g, space, enhance, enhanced, position, regions, one_direction=light == "shadow")
+        strokes = _strokes(g, space, enhance, position, one_direction=light == "shadow")
         grain, rubbed, smudge_shade = strokes["Strokes"], strokes["Rubbed"], strokes["Smudge Shade"]
         if light != "shadow":  # a ground's open paper is not a light to chalk in
             _aov(g, "charcoal_chalk", strokes["Chalk"])

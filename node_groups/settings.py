@@ -16,13 +16,12 @@ from dataclasses import asdict, fields, replace
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_AROUND_NODE, TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, TABLE_TONE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
 TEXTURE_SIZE = 512
 STROKE_OVERSAMPLE = 2  # stroke texture texels per texel of the settings (1024 texels across)
-TABLE_TONE_DEPTH = 0.4  # the open table at table_tone 1: tone 0.6 (a ground's, at its middle)
 
 
 @table_fields(MATERIAL)
@@ -46,7 +45,6 @@ class CharcoalSettings:
         data["object_plane"] = list(self.object_plane)
         data["object_scale"] = list(self.object_scale)
         data["table_edge"] = list(self.table_edge)
-        data["table_around"] = list(self.table_around)
         return data
 
     @classmethod
@@ -61,12 +59,11 @@ class CharcoalSettings:
         try:
             if "curve" in data:
                 data["curve"] = tuple(tuple(p) for p in data["curve"])
-            for key in ("object_plane", "object_scale", "table_edge", "table_around"):
+            for key in ("object_plane", "object_scale", "table_edge"):
                 if key in data:
                     data[key] = tuple(data[key])
         except TypeError:
-            raise ValueError("curve must be (x, y) pairs and object_plane/object_scale/table_edge/table_around "
-                             "3 numbers") from None
+            raise ValueError("curve must be (x, y) pairs and object_plane/object_scale/table_edge 3 numbers") from None
         return cls(**data)
 
     def updated(self, **changes) -> "CharcoalSettings":
@@ -135,13 +132,6 @@ class CharcoalSettings:
             runs_off_right, lifted_at = table_line_ends(self.table_edge)
             values[(TABLE_ENDS_NODE, "X")] = 1.0 if runs_off_right else 0.0
             values[(TABLE_ENDS_NODE, "Y")] = lifted_at
-            x, y, radius = self.table_around
-            values[(TABLE_AROUND_NODE, "X")], values[(TABLE_AROUND_NODE, "Y")] = x, y
-            values[(TABLE_AROUND_NODE, "Z")] = 1.0 / max(abs(radius), 1e-6)
-            # The open table's tone as an enhanced shade: from the paper light down by
-            # TABLE_TONE_DEPTH x table_tone of it (tone 1 - 0.4 x table_tone at its middle).
-            values[(TABLE_TONE_NODE, "X")] = self.paper_light
-            values[(TABLE_TONE_NODE, "Y")] = self.paper_light * TABLE_TONE_DEPTH * self.table_tone
         # The lookup counts the settings' texels (an oversampled stroke texture spans the same 512).
         values[(ENHANCE_NODE, "Texture Width")] = float(TEXTURE_SIZE)
         values[(ENHANCE_NODE, "Texture Height")] = float(TEXTURE_SIZE)

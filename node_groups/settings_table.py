@@ -37,8 +37,6 @@ FORM_PLANE_NODE = "Form Plane"  # the shading normal carried into the object gra
 TABLE_NODE = "Table Line Weight"  # a ground's: the table's back edge
 TABLE_EDGE_NODE = "Table Edge"
 TABLE_ENDS_NODE = "Table Line Ends"  # which side the line runs off, where it is lifted (from the edge)
-TABLE_AROUND_NODE = "Table Around"  # a ground's: where the figures stand (x, y, 1 / radius)
-TABLE_TONE_NODE = "Table Tone"  # a ground's: the paper light and how far below it the open table goes
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
@@ -255,12 +253,6 @@ MATERIAL = (
     Setting("table_edge", "vector3", (0.0, 1.0, 0.0), hard=(-1e9, 1e9), unit="1/half-width",
             help="light shadow: the table's back edge, the world line a x + b y = c as (a, b, c), scaled so "
             "that a x + b y - c is 1 half a line's width away (set by the ground from the camera)"),
-    Setting("table_tone", "float", 0.0, hard=(0.0, 1.0),
-            help="light shadow (a ground): how much the open table around the figures is hatched, lightly, "
-            "fading out away from them and in patches (0: bare paper)"),
-    Setting("table_around", "vector3", (0.0, 0.0, 1.0), hard=(-1e9, 1e9), unit="world units",
-            help="light shadow: where the figures stand, (x, y) and their radius, the middle of the table's "
-            "tone (set by the ground)"),
     Setting("sun", "name", "", help="the Sun object of light sun or shadow", section="Smudge and Light", label="Sun"),
     Setting("stage", "choice", "final", choices=STAGES, node=SMUDGE_NODE, socket="Stage", flag="--stage",
             help="what the material shows (the paper's Figure 2): final, shade N.L, enhanced C(N.L), grain",

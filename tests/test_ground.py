@@ -292,27 +292,26 @@ def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     assert api.settings_of(api.add_ground(scene=scene, table_line=1.0)).table_line == 0.0  # from above: none
 
 
-def test_the_open_table_is_hatched_around_the_figures_and_fades_away(bpy_module, tmp_path):
+def test_the_open_table_is_hatched_in_the_middle_of_the_frame_and_fades_out(bpy_module, tmp_path):
     from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine.ground import GROUND_TONES
 
-    scene, cube, sun, _ = _cube_scene(bpy_module)
-    api.add_ground(scene=scene, table_tone=0.0)
+    scene, cube, sun, figure = _cube_scene(bpy_module)
+    assert api.settings_of(api.add_ground(scene=scene, table_tone=0.0)).curve == GROUND_TONES
     bare = render(tmp_path, "bare", scene, samples=2)
-    material = api.add_ground(scene=scene, table_tone=1.0)
-    settings = api.settings_of(material)
-    assert settings.table_tone == 1.0
-    assert settings.table_around[:2] == pytest.approx((0.0, 0.0), abs=1e-6)
-    assert settings.table_around[2] == pytest.approx(3 ** 0.5)  # the cube's bounding radius
+    settings = api.settings_of(api.add_ground(scene=scene, table_tone=1.0))
+    paper_light = api.settings_of(figure).paper_light
+    assert (0.975, pytest.approx(0.6 * paper_light)) in [(x, y) for x, y in settings.curve]
     toned = render(tmp_path, "toned", scene, samples=2)
     x, y = _ground_points()
-    r = np.hypot(x, y)
+    out = np.hypot(x / ORTHO / 0.5, y / ORTHO / 0.6)  # the tone's ellipse, in window coordinates
     open_ground = ((np.abs(x) > 1.1) | (np.abs(y) > 1.1)) & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0)
-    ring = open_ground & (r < 2.0)  # within about a radius of the figure: hatched
-    far = open_ground & (r > 3.3)  # past 1.8 radii: the tone is gone
-    assert ring.sum() > 500 and far.sum() > 300
-    marked = (toned[ring] < bare[ring] - 0.1).mean()
-    assert 0.04 < marked < 0.6  # strokes with paper between them, not a grey fill
-    assert np.abs(toned[far] - bare[far]).max() <= 2 / 255
+    middle = open_ground & (out < 0.6)  # held in the table's band: hatched
+    edge = open_ground & (out > 1.1)  # past the fade: bare paper
+    assert middle.sum() > 300 and edge.sum() > 300
+    marked = (toned[middle] < bare[middle] - 0.1).mean()
+    assert 0.05 < marked < 0.7  # strokes with paper between them, not a grey fill
+    assert np.abs(toned[edge] - bare[edge]).max() <= 2 / 255
     # It never lightens: the cast shadow keeps its tones.
     shadow = _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
     assert toned[shadow].mean() <= bare[shadow].mean() + 0.01

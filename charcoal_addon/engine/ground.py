@@ -44,7 +44,18 @@ GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 TABLE_LINE = 0.85  # its darkness by default
-TABLE_TONE = 0.5  # the open table around the figures, hatched to tone 0.8 at most by default
+TABLE_TONE = 0.5  # the open table in the middle of the frame, hatched to tone 0.8 by default
+TABLE_TONE_DEPTH = 0.4  # the table's tone at table_tone 1: 0.6 (as a share of the paper light)
+
+
+def ground_tones(table_tone: float, paper_light: float) -> tuple:
+    """The ground's operator curve: GROUND_TONES, with the band of shade the material holds the
+    open table in (0.975 and under, after the tone jitter) drawn at the table's tone, 1 -
+    TABLE_TONE_DEPTH x table_tone of the paper light, and back to bare paper by 0.99."""
+    if table_tone <= 0.0:
+        return GROUND_TONES
+    table = paper_light * (1.0 - TABLE_TONE_DEPTH * table_tone)
+    return GROUND_TONES[:4] + ((0.655, table), (0.975, table), (0.99, 1.0), (1.0, 1.0))
 # Radians: the overhead light's spread, how far the contact shadow reaches. Narrow: at 0.8 the
 # contact shadow's wide penumbra ended in "a wide spray of loose dots" (the steps of GROUND_TONES
 # over a slow gradient); 0.25 won a side-by-side comparison on two scenes (session 7).
@@ -221,7 +232,8 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0, table
     # Always strokes, whatever the figures' grain mode: the paper's exact lookup has no bare paper
     # for the open ground (its lightest row still carries grains), so it would grain the whole
     # background.
-    settings = settings.updated(grain_mode="strokes", operator="curve", curve=GROUND_TONES, tone_jitter=GROUND_JITTER,
+    settings = settings.updated(grain_mode="strokes", operator="curve", curve=ground_tones(table_tone, settings.paper_light),
+                                tone_jitter=GROUND_JITTER,
                                 hatching=0.0, underlayer=0.0, direction_variety=0.0, follow_form=0.0,
                                 stroke_angle=GROUND_STROKE_ANGLE)
     edge = table_edge(scene, objects, low) if table_line > 0 else None
@@ -229,7 +241,6 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0, table
         settings = settings.updated(table_line=table_line, table_edge=edge)
     else:
         settings = settings.updated(table_line=0.0)
-    settings = settings.updated(table_tone=table_tone, table_around=(centre.x, centre.y, radius))
     return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
 
 
