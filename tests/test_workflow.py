@@ -127,13 +127,17 @@ def test_apply_operator_twice_changes_nothing(addon):
 def test_apply_operator_leaves_a_linked_material_alone(addon, tmp_path):
     from scenes import link_material
 
+    from charcoal.charcoal_addon import api
+
     bpy = addon
-    link_material(bpy, tmp_path, "Charcoal")
+    linked = link_material(bpy, tmp_path, "Charcoal")
     bpy.data.objects["Cube"].select_set(True)
-    before = [s.material for s in bpy.data.objects["Cube"].material_slots]
-    with pytest.raises(RuntimeError, match="linked"):  # the operator's ERROR report
-        bpy.ops.charcoal.apply_material(preset="smudged")
-    assert [s.material for s in bpy.data.objects["Cube"].material_slots] == before
+    # The panel draws under a name of its own: the library's material is not Charcoal's to change.
+    assert bpy.ops.charcoal.apply_material(preset="smudged") == {"FINISHED"}
+    assert bpy.data.objects["Cube"].material_slots[0].material.name == "Charcoal 2"
+    assert not api.is_charcoal(linked) and linked.library is not None
+    with pytest.raises(api.CharcoalError, match="linked"):  # the API, asked for that name, refuses
+        api.apply([bpy.data.objects["Cube"]], name="Charcoal")
 
 
 def test_style_operator_needs_a_charcoal_material(addon):
