@@ -52,13 +52,14 @@ def test_remove_finishes_the_scene_the_objects_are_in(bpy_module):
     other.collection.objects.link(cube)
     other.camera = bpy.data.objects["Camera"]
     other.world = first.world
+    view_before = other.view_settings.view_transform
     api.apply([cube], scene=other)
     api.add_paper(other)
     assert other.world.name == "Charcoal Paper" and api.paper_settings(other) is not None
     api.remove([cube])  # called from the first scene: the other one is where it was drawn
     assert other.world == first.world and api.paper_settings(other) is None
     assert not [k for k in other.keys() if k.startswith("charcoal")]
-    assert other.view_settings.view_transform == first.view_settings.view_transform
+    assert other.view_settings.view_transform == view_before
 
 
 def test_an_object_behind_the_camera_gets_strokes_of_a_size_it_could_be_seen_at(bpy_module):
