@@ -194,5 +194,5 @@ PRESETS = {
 # Rubbed, the lit side's contour is fainter (lit_line 0.25: it won side-by-sides on the bowl and on
 # the cow from either side, and one of two on the jug; on the other styles no preference held).
 STYLE_PAPER = {"light_sketch": {"tooth": None, "lit_line": 0.5}, "lightly_shaded": {"tooth": None, "lit_line": 0.5},
-               "chalk": {"colour": "blue_grey", "tooth": None, "lit_line": 0.5},
+               "chalk": {"colour": "tan", "tooth": None, "lit_line": 0.5},
                "smudged": {"tooth": 0.3, "lit_line": 0.25}, "toon": {"tooth": 0.3, "lit_line": 0.5}}

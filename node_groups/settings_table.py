@@ -267,7 +267,7 @@ PAPER = (
             help="smooth (bristol), medium tooth, rough charcoal paper, laid (Ingres lines)", section="Paper",
             label="Paper Type"),
     Setting("colour", "choice", "white", choices=tuple(PAPER_COLOURS), flag="--paper-colour",
-            help="off-white, cream, or toned grey / blue-grey (white chalk shows on those)", section="Paper",
+            help="off-white, cream, or toned grey / blue-grey / tan (white chalk shows on those)", section="Paper",
             label="Colour"),
     Setting("coarseness", "float", None, hard=(0.5, 512.0), soft=(0.5, 16.0), unit="pixels",
             flag="--paper-coarseness", help="size of the paper's tooth (none: the paper type's; at most a tile / 8)",
@@ -279,7 +279,7 @@ PAPER = (
             help="how much of the charcoal (and chalk) the tooth catches (none: the paper type's)",
             section="Paper", label="Tooth"),
     Setting("chalk", "float", None, hard=(0.0, 1.0), flag="--chalk",
-            help="how strongly the lightest tones become white chalk (none: 1 on grey and blue-grey paper, 0 on "
+            help="how strongly the lightest tones become white chalk (none: 1 on toned paper, 0 on "
             "white and cream)", section="Paper", label="Chalk"),
     Setting("edges", "bool", True, flag="--edges", help="lost-and-found contour from the material's charcoal_contour pass",
             section="Paper", label="Edges"),

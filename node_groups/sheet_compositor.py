@@ -6,7 +6,8 @@ Per pixel of the rendered frame, in display values (the 'Standard' view transfor
     dep    = h ^ ((1 - d) / d)                  h: the tooth, uniform in (0, 1)
     d_eff  = d + tooth x (1 - FILLED d) x (dep - d)  charcoal where it is caught (pressed: filled)
     c_eff  = c + tooth x (h ^ ((1 - c) / c) - c)  c: the material's charcoal_chalk AOV
-    sheet  = colour x bump x (1 - d_eff), then mixed towards white by c_eff
+    sheet  = mix(colour, lum(colour), 1 - l) x bump x (1 - d_eff), then mixed towards white by c_eff
+             (l: the lightness with the contour; the charcoal is black, not the paper's hue)
     out    = mix(frame, sheet, strength)
 
 With h uniform, mean(h^p) = 1 / (p + 1) = d: the deposit keeps the drawing's mean tone, while a
@@ -234,7 +235,16 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
         lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
                            name="Drawn Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")
-    sheet = g.multiply_colors(colour, g.srgb_to_linear(grey, "Sheet"), name="On The Paper")
+    # Charcoal is a black pigment on the paper, not a tint of it: the denser it lies, the less of
+    # the paper's hue is left (multiplied through, the darks of toned paper read as "blue-black",
+    # "brown sepia, a colour tint laid over the image"). The paper's own luminance, so the darks
+    # keep their depth.
+    neutral = g.add("CompositorNodeRGBToBW", "Paper Luminance", Image=colour)["Val"]
+    pigment = g.add("ShaderNodeMix", "Charcoal Pigment", {"data_type": "RGBA", "blend_type": "MIX", "clamp_result": False,
+                                                          "clamp_factor": True}, "Paper hue under the charcoal",
+                    Factor_Float=g.math("SUBTRACT", 1.0, lightness, name="Drawn Darkness"), A_Color=colour,
+                    B_Color=neutral)["Result_Color"]
+    sheet = g.multiply_colors(pigment, g.srgb_to_linear(grey, "Sheet"), name="On The Paper")
     chalked = g.add("ShaderNodeMix", "Chalk Over", {"data_type": "RGBA", "blend_type": "MIX", "clamp_result": False,
                                                     "clamp_factor": True}, "Chalk over the paper",
                     Factor_Float=chalk_on, A_Color=sheet, B_Color=(1.0, 1.0, 1.0, 1.0))["Result_Color"]

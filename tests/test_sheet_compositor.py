@@ -69,6 +69,32 @@ def test_toned_paper_keeps_its_colour_where_nothing_is_drawn(bpy_module, tmp_pat
     assert (rgb >= colour * (1.0 - UNEVEN_LIGHT) - 1.0 / 255).all() and (rgb <= colour + 1.0 / 255).all()
 
 
+def test_charcoal_on_toned_paper_is_black_not_the_papers_hue(bpy_module, tmp_path):
+    # A dark grey figure on tan paper: the paper's hue fades under it (multiplied through, the
+    # darks came out "brown sepia"), yet it is as dark as the paper's luminance times its tone.
+    from charcoal.charcoal_addon import api
+    from charcoal.textures import PAPER_COLOURS
+
+    scene, sphere = sphere_scene(SIZE, ORTHO, segments=64, rings=32)
+    scene.view_settings.view_transform = "Standard"
+    sphere.data.materials.append(_chalk_material(bpy_module, 0.0))  # grey Emission, no chalk
+    api.add_paper(scene, colour="tan", depth=0.0, tooth=0.0, edges=False)
+    path = api.render(tmp_path / "tan.png", scene=scene, samples=1)
+    image = bpy_module.data.images.load(str(path))
+    pixels = np.empty(SIZE * SIZE * 4, dtype=np.float32)
+    image.pixels.foreach_get(pixels)
+    rgb = pixels.reshape(SIZE, SIZE, 4)[::-1, :, :3]
+    centre = np.hypot(*np.meshgrid(np.arange(SIZE) - SIZE / 2 + 0.5, np.arange(SIZE) - SIZE / 2 + 0.5)) < SIZE / 4
+    corner = rgb[:6, :6].reshape(-1, 3).mean(axis=0)
+    paper_hue = corner.max() - corner.min()
+    assert np.abs(corner - np.array(PAPER_COLOURS["tan"])).max() <= 0.02
+    dark = rgb[centre]
+    # Its hue relative to its lightness: half the paper's under this half-dark grey (multiplied
+    # through: more than the paper's).
+    assert (dark.max(axis=1) - dark.min(axis=1)).mean() / dark.mean() < 0.65 * paper_hue / corner.mean()
+    assert dark.mean() < 0.55 * corner.mean()  # as dark as the grey (0.48 display) times the sheet
+
+
 def _chalk_material(bpy, value):
     """A tiny hand-made material: grey Emission, and the charcoal_chalk AOV at `value`."""
     from charcoal.charcoal_addon.engine import compat

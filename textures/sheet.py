@@ -61,6 +61,9 @@ PAPER_COLOURS = {
     "cream": (0.955, 0.925, 0.845),
     "grey": (0.60, 0.595, 0.575),
     "blue_grey": (0.52, 0.57, 0.63),
+    # Buff, the classic sheet for charcoal and white chalk: beside blue-grey it was preferred three
+    # times of four ("a classic toned drawing sheet"; the blue: "a filter", "a flat digital fill").
+    "tan": (0.74, 0.64, 0.50),
 }
 
 
