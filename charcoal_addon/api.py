@@ -301,7 +301,7 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_li
     shadows are drawn in (default: the first figure's charcoal material); contact: darkness of
     the contact shadow, 0 (none) to 1 (as dark as the cast shadow; half the light stays in each);
     table_line: how dark the table's back edge is drawn behind the figures, 0 (none) to 1;
-    table_tone: how much the open table around the figures is hatched, 0 (bare paper) to 1;
+    table_tone: how much the open table in the middle of the frame is hatched, 0 (bare paper) to 1;
     changes: material settings for the ground (any style setting). Adding again moves it under
     the figures as they stand now."""
     scene = _scene(scene)

@@ -25,7 +25,7 @@ import bpy
 from bpy_extras.object_utils import world_to_camera_view
 from mathutils import Matrix, Vector
 
-from ...node_groups.charcoal_material import CONTACT_LIGHT, KEY_LIGHT_VIEW
+from ...node_groups.charcoal_material import CONTACT_LIGHT, KEY_LIGHT_VIEW, OPEN_TABLE_SHADE
 from .camera import frame_size as camera_frame
 from .messages import CharcoalError
 
@@ -50,12 +50,14 @@ TABLE_TONE_DEPTH = 0.4  # the table's tone at table_tone 1: 0.6 (as a share of t
 
 def ground_tones(table_tone: float, paper_light: float) -> tuple:
     """The ground's operator curve: GROUND_TONES, with the band of shade the material holds the
-    open table in (0.975 and under, after the tone jitter) drawn at the table's tone, 1 -
-    TABLE_TONE_DEPTH x table_tone of the paper light, and back to bare paper by 0.99."""
+    open table at (OPEN_TABLE_SHADE, moved either way by the tone jitter) drawn at the table's
+    tone, 1 - TABLE_TONE_DEPTH x table_tone of the paper light, up to just over the band's middle
+    and back to bare paper by the jitter's reach above it: the jitter cuts the band's strokes."""
     if table_tone <= 0.0:
         return GROUND_TONES
     table = paper_light * (1.0 - TABLE_TONE_DEPTH * table_tone)
-    return GROUND_TONES[:4] + ((0.655, table), (0.975, table), (0.99, 1.0), (1.0, 1.0))
+    toned_to, bare_from = OPEN_TABLE_SHADE + GROUND_JITTER / 8, OPEN_TABLE_SHADE + GROUND_JITTER / 2
+    return GROUND_TONES[:4] + ((0.655, table), (toned_to, table), (bare_from, 1.0), (1.0, 1.0))
 # Radians: the overhead light's spread, how far the contact shadow reaches. Narrow: at 0.8 the
 # contact shadow's wide penumbra ended in "a wide spray of loose dots" (the steps of GROUND_TONES
 # over a slow gradient); 0.25 won a side-by-side comparison on two scenes (session 7).
@@ -216,7 +218,7 @@ def table_edge(scene, objects, z: float):
 def add(scene, objects, settings, contact: float, table_line: float = 0.0, table_tone: float = 0.0):
     """The ground under `objects`; returns (ground object, the settings for its material).
     table_line: how dark the table's back edge is drawn (0: none); table_tone: how much the open
-    table around the figures is hatched (0: bare paper)."""
+    table in the middle of the frame is hatched (0: bare paper)."""
     check(scene, objects, settings)
     centre, radius, low = figures_bounds(objects)
     sun = shadow_light(scene, settings)
