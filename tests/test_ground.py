@@ -89,7 +89,7 @@ def test_a_ground_under_the_papers_exact_lookup(bpy_module, tmp_path):
         api.add_ground(scene=scene, grain_mode="paper")
     assert "\n" not in str(error.value)
     assert (set(bpy_module.data.objects.keys()), set(bpy_module.data.materials.keys())) == before
-    ground_material = api.add_ground(scene=scene)
+    ground_material = api.add_ground(scene=scene, table_tone=0.0)  # the open table left bare, to compare
     settings = api.settings_of(ground_material)
     assert (settings.grain_mode, settings.light) == ("strokes", "shadow")
     drawn = render(tmp_path, "paper_ground", scene, samples=2)

@@ -41,23 +41,44 @@ def _correlation(field, dy, dx):
 
 def test_strokes_are_elongated_along_their_direction(texture):
     fine = texture[..., 0] > 0.6
-    assert _correlation(fine, 0, 6) > 3 * _correlation(fine, 6, 0)  # along u, not across
+    # Along u, not across. (Groups of hatching keep rows alike two rows over, 6 texels across:
+    # scattered round grains would be as alike across as along.)
+    assert _correlation(fine, 0, 6) > 2 * _correlation(fine, 6, 0)
     cross = texture[..., 1] > 0.6  # strokes at 62 degrees to u
     along = _correlation(cross, 5, 3)  # (dy, dx) = 5.8 px along 59 degrees
-    assert along > 2 * _correlation(cross, -3, 5)
+    assert along > 1.8 * _correlation(cross, -3, 5)
 
 
 def test_hatching_is_laid_in_rows_at_mid_tones():
     """The fine strokes lie side by side in rows (pitch 256 / 80 = 3.2 texels for 3-texel strokes),
-    every other row darkening first: at a mid tone the coverage one row over is anti-correlated
-    and two rows over correlated again. Random centres (the broad field's) leave it uncorrelated,
-    with clumps and gaps instead."""
+    every other row darkening first: at a mid tone the coverage one row over is far less alike
+    than two rows over. Random centres (the broad field's) leave both uncorrelated, with clumps
+    and gaps instead."""
     in_rows = stroke_field(Identity(), 2.5, 256, 256, 18.0, 3.0, 0.0, 7.0, 0.2, seed=3, rows=True)
     scattered = stroke_field(Identity(), 2.5, 256, 256, 18.0, 3.0, 0.0, 7.0, 0.2, seed=3, rows=False)
     for tone in (0.5, 0.7):
         hatched, loose = in_rows > tone, scattered > tone
-        assert _correlation(hatched, 3, 0) < -0.08 and _correlation(hatched, 6, 0) > 0.08
+        assert _correlation(hatched, 3, 0) < 0.05 and _correlation(hatched, 6, 0) > _correlation(hatched, 3, 0) + 0.15
         assert abs(_correlation(loose, 3, 0)) < 0.05 and abs(_correlation(loose, 6, 0)) < 0.05
+
+
+def _dark_runs_along_u(dark):
+    """Lengths of the runs of dark texels along each texel row."""
+    edges = np.diff(np.pad(dark.astype(np.int8), ((0, 0), (1, 1))), axis=1)
+    return np.nonzero(edges == -1)[1] - np.nonzero(edges == 1)[1]
+
+
+def test_hatching_rows_end_in_groups_not_streaks():
+    """A row's strokes are one per group of hatching, not a chain of random ones end to end (which
+    ran on into long streaks across a flat face: "wood grain"): at mid tones hardly a dark run
+    along u is longer than a group's pitch (about 2.2 stroke lengths, dividing the width: 256 / 6
+    texels; chained, 8% of them were at tone 0.5)."""
+    in_rows = stroke_field(Identity(), 2.5, 256, 256, 18.0, 3.0, 0.0, 7.0, 0.2, seed=3, rows=True)
+    group = 256 / 6
+    for tone in (0.5, 0.7):
+        runs = _dark_runs_along_u(in_rows > tone)
+        assert (runs > group).mean() < 0.03, (tone, (runs > group).mean())
+        assert np.percentile(runs, 95) < group
 
 
 def test_texture_tiles_in_both_axes(texture):

@@ -88,6 +88,8 @@ def _directional_blur(field: np.ndarray, along: float, across: float) -> np.ndar
 ROW_CLASSES = 16  # rows come in this many ranks, interleaved (a 1-D ordered dither)
 ROW_ORDER = 0.6  # the share of a stroke's tone coordinate its row decides
 FREE_BELOW = 0.4  # strokes of a lower tone coordinate (drawn in the darks only) are not moved into rows
+GROUP_PITCH_OF_LENGTH = 2.2  # hatched groups follow each other along a band this many mean stroke lengths apart
+GROUP_SLANT = 0.8  # how far (in group pitches) a group's ends move along the row from its first row to its last
 
 
 def _bit_reversed(n: int) -> np.ndarray:
@@ -103,36 +105,49 @@ def _unit_hash(keys: np.ndarray, salt: int) -> np.ndarray:
     return ((mixed ^ (mixed >> np.uint64(13))) % np.uint64(1 << 20)).astype(np.float64) / float(1 << 20)
 
 
-def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, height: int, rng):
-    """Stroke centres moved onto rows across their direction, and their tone coordinate mostly
-    the row's: how a hand hatches, each stroke beside the last, not at random positions. Random
-    centres leave clumps and gaps at every mid tone (viewers: "flame-shaped light gaps", "camouflage
-    patches"); here the rows that darken first are every other one, then the ones between
-    (bit-reversed ranks), so a mid tone is evenly spaced hatching and darker tones fill in
-    between. Still nested (a stroke's coordinate never changes), and still a threshold per
-    stroke, so a row is drawn in dashes, not as one line. The row pitch is a little over the
-    stroke width and divides the texture's height, so level rows tile."""
+def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, width: int, height: int, rng):
+    """Strokes laid as a hand hatches: in rows, side by side, in groups. Returns the moved
+    centres, the tone coordinates, which strokes were hatched, and the hatched ones' lengths.
+
+    Rows: centres move onto rows across their direction and take their tone coordinate mostly
+    from the row. Random centres leave clumps and gaps at every mid tone (viewers: "flame-shaped
+    light gaps", "camouflage patches"); here the rows that darken first are every other one,
+    then the ones between (bit-reversed ranks), so a mid tone is evenly spaced hatching and
+    darker tones fill in between. The row pitch is a little over the stroke width and divides
+    the texture's height, so level rows tile (and the group pitch divides its width).
+
+    Groups: along a band of ROW_CLASSES rows the strokes of a row are one stroke per group, of
+    about the group's length, not a chain of random ones end to end: chained strokes ran on into
+    long streaks across a flat face (viewers: "wood grain", "a procedural pattern"). A group's
+    ends slant, the same way everywhere by more or less per band (a wrist sweeps the strokes
+    across the rows; slants of both signs met as chevrons), and each group starts the row
+    interleaving at its own phase, so a flat tone is not one periodic grating (viewers:
+    "regular, evenly spaced stripes, a processing artifact").
+
+    Still nested (a stroke's coordinate never changes), and still a threshold per stroke."""
     count = max(ROW_CLASSES, int(round(height / (thickness * 1.15) / ROW_CLASSES)) * ROW_CLASSES)
     pitch = height / count
-    patch = 3.0 * length  # how far along a row one patch of hatching runs
     nx, ny = -math.sin(angle), math.cos(angle)  # across the strokes
     across = cx * nx + cy * ny
     row = np.round(across / pitch)
     shift = row * pitch - across + rng.uniform(-0.25, 0.25, cx.shape) * pitch
-    # A hand hatches a patch, then the next: along each band of rows the interleaving starts anew
-    # every few stroke lengths, at a random phase, so a flat tone is not one perfectly periodic
-    # grating (viewers: "regular, evenly spaced stripes, a processing artifact").
     along = cx * -ny + cy * nx
     band = np.floor(row / ROW_CLASSES).astype(np.int64)
-    band_start = _unit_hash(band, 1) * patch
-    patch_index = np.floor((along + band_start) / patch).astype(np.int64)
-    phase = np.floor(_unit_hash(patch_index * 7919 + band, 2) * ROW_CLASSES).astype(np.int64)
+    group_pitch = width / max(1, round(width / (GROUP_PITCH_OF_LENGTH * length)))
+    slant = (0.4 + 0.6 * _unit_hash(band, 3)) * GROUP_SLANT * group_pitch / ROW_CLASSES
+    start = _unit_hash(band, 1) * group_pitch + (row - band * ROW_CLASSES) * slant
+    group = np.floor((along + start) / group_pitch)
+    slide = (group + 0.5 + rng.uniform(-0.12, 0.12, cx.shape)) * group_pitch - start - along
+    lengths = group_pitch * rng.uniform(0.6, 0.95, cx.shape)
+    phase = np.floor(_unit_hash(group.astype(np.int64) * 7919 + band, 2) * ROW_CLASSES).astype(np.int64)
     ranks = _bit_reversed(ROW_CLASSES)[(row.astype(np.int64) + phase) % ROW_CLASSES]
     coordinate = ROW_ORDER * (ranks + rng.random(cx.shape) / ROW_CLASSES) + (1.0 - ROW_ORDER) * order
     # The strokes that only the darks draw stay where they fell: the last gaps of a dark passage
     # filled in rows were regular light stripes (viewers: "evenly spaced white eraser streaks").
-    shift = np.where(coordinate > FREE_BELOW, shift, 0.0)
-    return cx + shift * nx, cy + shift * ny, coordinate
+    hatched = coordinate > FREE_BELOW
+    shift = np.where(hatched, shift, 0.0)
+    slide = np.where(hatched, slide, 0.0)
+    return cx + shift * nx - slide * ny, cy + shift * ny + slide * nx, coordinate, hatched, lengths
 
 
 def stroke_field(
@@ -166,7 +181,8 @@ def stroke_field(
     cx, cy = rng.uniform(0, width, count), rng.uniform(0, height, count)
     order = rng.random(count)
     if rows:
-        cx, cy, order = _in_rows(cx, cy, order, math.radians(angle), thickness, length, height, rng)
+        cx, cy, order, hatched, alike = _in_rows(cx, cy, order, math.radians(angle), thickness, length, width, height, rng)
+        lengths = np.where(hatched, alike, lengths)
     tone = operator.apply_unit(order)  # the CET's grain coordinate y = C(U)
     pressure_start = rng.uniform(0.75, 1.0, count)  # heavier where the stick lands
     field = np.zeros(height * width, dtype=np.float64)
