@@ -116,8 +116,9 @@ def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, width
     darker tones fill in between. The row pitch is a little over the stroke width and divides
     the texture's height, so level rows tile (and the group pitch divides its width).
 
-    Groups: along a band of ROW_CLASSES rows the strokes of a row are one stroke per group, of
-    about the group's length, not a chain of random ones end to end: chained strokes ran on into
+    Groups: along a band of ROW_CLASSES rows, the strokes of a row that fall in one group are laid
+    at the group's middle, each about the group's length (one stroke, gone over again), not in a
+    chain of random ones end to end: chained strokes ran on into
     long streaks across a flat face (viewers: "wood grain", "a procedural pattern"). A group's
     ends slant, the same way everywhere by more or less per band (a wrist sweeps the strokes
     across the rows; slants of both signs met as chevrons), and each group starts the row
