@@ -69,10 +69,10 @@ def _dark_runs_along_u(dark):
 
 
 def test_hatching_rows_end_in_groups_not_streaks():
-    """A row's strokes are one per group of hatching, not a chain of random ones end to end (which
-    ran on into long streaks across a flat face: "wood grain"): at mid tones hardly a dark run
-    along u is longer than a group's pitch (about 2.2 stroke lengths, dividing the width: 256 / 6
-    texels here; chained, 8% of them were at tone 0.5)."""
+    """A row's strokes in a group of hatching are laid at the group's middle, not in a chain of
+    random ones end to end (which ran on into long streaks across a flat face: "wood grain"):
+    at mid tones hardly a dark run along u is longer than a group's pitch (about 2.2 stroke
+    lengths, dividing the width: 256 / 6 texels here; chained, 8% of them were at tone 0.5)."""
     in_rows = stroke_field(Identity(), 2.5, 256, 256, 18.0, 3.0, 0.0, 7.0, 0.2, seed=3, rows=True)
     group = 256 / round(256 / (GROUP_PITCH_OF_LENGTH * 18.0))
     for tone in (0.5, 0.7):

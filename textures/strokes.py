@@ -105,9 +105,9 @@ def _unit_hash(keys: np.ndarray, salt: int) -> np.ndarray:
     return ((mixed ^ (mixed >> np.uint64(13))) % np.uint64(1 << 20)).astype(np.float64) / float(1 << 20)
 
 
-def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, width: int, height: int, rng):
-    """Strokes laid as a hand hatches: in rows, side by side, in groups. Returns the moved
-    centres, the tone coordinates, which strokes were hatched, and the hatched ones' lengths.
+def _in_rows(cx, cy, order, lengths, angle: float, thickness: float, length: float, width: int, height: int, rng):
+    """Strokes laid as a hand hatches: in rows, side by side, in groups. Returns the centres,
+    tone coordinates and lengths, those of the hatched strokes changed.
 
     Rows: centres move onto rows across their direction and take their tone coordinate mostly
     from the row. Random centres leave clumps and gaps at every mid tone (viewers: "flame-shaped
@@ -118,9 +118,8 @@ def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, width
 
     Groups: along a band of ROW_CLASSES rows, the strokes of a row that fall in one group are laid
     at the group's middle, each about the group's length (one stroke, gone over again), not in a
-    chain of random ones end to end: chained strokes ran on into
-    long streaks across a flat face (viewers: "wood grain", "a procedural pattern"). A group's
-    ends slant, the same way everywhere by more or less per band (a wrist sweeps the strokes
+    chain of random ones end to end: chained strokes ran on into long streaks across a flat face
+    (viewers: "wood grain", "a procedural pattern"). A group's ends slant, the same way everywhere by more or less per band (a wrist sweeps the strokes
     across the rows; slants of both signs met as chevrons), and each group starts the row
     interleaving at its own phase, so a flat tone is not one periodic grating (viewers:
     "regular, evenly spaced stripes, a processing artifact").
@@ -139,7 +138,7 @@ def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, width
     start = _unit_hash(band, 1) * group_pitch + (row - band * ROW_CLASSES) * slant
     group = np.floor((along + start) / group_pitch)
     slide = (group + 0.5 + rng.uniform(-0.12, 0.12, cx.shape)) * group_pitch - start - along
-    lengths = group_pitch * rng.uniform(0.6, 0.95, cx.shape)
+    alike = group_pitch * rng.uniform(0.6, 0.95, cx.shape)
     phase = np.floor(_unit_hash(group.astype(np.int64) * 7919 + band, 2) * ROW_CLASSES).astype(np.int64)
     ranks = _bit_reversed(ROW_CLASSES)[(row.astype(np.int64) + phase) % ROW_CLASSES]
     coordinate = ROW_ORDER * (ranks + rng.random(cx.shape) / ROW_CLASSES) + (1.0 - ROW_ORDER) * order
@@ -148,7 +147,7 @@ def _in_rows(cx, cy, order, angle: float, thickness: float, length: float, width
     hatched = coordinate > FREE_BELOW
     shift = np.where(hatched, shift, 0.0)
     slide = np.where(hatched, slide, 0.0)
-    return cx + shift * nx - slide * ny, cy + shift * ny + slide * nx, coordinate, hatched, lengths
+    return cx + shift * nx - slide * ny, cy + shift * ny + slide * nx, coordinate, np.where(hatched, alike, lengths)
 
 
 def stroke_field(
@@ -182,8 +181,8 @@ def stroke_field(
     cx, cy = rng.uniform(0, width, count), rng.uniform(0, height, count)
     order = rng.random(count)
     if rows:
-        cx, cy, order, hatched, alike = _in_rows(cx, cy, order, math.radians(angle), thickness, length, width, height, rng)
-        lengths = np.where(hatched, alike, lengths)
+        cx, cy, order, lengths = _in_rows(cx, cy, order, lengths, math.radians(angle), thickness, length, width, height,
+                                          rng)
     tone = operator.apply_unit(order)  # the CET's grain coordinate y = C(U)
     pressure_start = rng.uniform(0.75, 1.0, count)  # heavier where the stick lands
     field = np.zeros(height * width, dtype=np.float64)
