@@ -17,7 +17,7 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import backdrop, camera, colour, compat, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper, simplify
+from .engine import backdrop, camera, colour, compat, form, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper
 from .engine.messages import CharcoalError, info, warn
 
 __all__ = ["usable_name", "CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "add_ground", "remove_ground", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
@@ -98,9 +98,9 @@ def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> 
     if settings.grain_space == "object" and not {"object_plane", "object_scale"} & set(changes):
         # A shared material has one plane: the first object's (apply_each() for one each).
         bpy.context.view_layer.update()  # scripts may have moved things since the last update
-        plane, scale = camera.object_grain_plane(scene, meshes[0])
-        zoom = camera.pixels_per_unit(scene, meshes[0].matrix_world.translation)
         try:
+            plane, scale = camera.object_grain_plane(scene, meshes[0])
+            zoom = camera.pixels_per_unit(scene, meshes[0].matrix_world.translation)
             settings = settings.updated(object_plane=plane, object_scale=scale, zoom_reference=zoom)
         except ValueError as error:  # a zero scale, a camera at the object: no size to give strokes
             raise CharcoalError(f"{meshes[0].name!r} cannot be sized from the camera ({error})") from None
@@ -160,7 +160,7 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
     for obj in meshes:
         originals.record(obj)  # before the slots change; kept from the first apply on
         _assign(obj, mat)
-        simplify.update(obj, chosen.simplify, chosen.simplify_iterations)
+        form.update(obj, chosen.simplify, chosen.simplify_iterations)
     message = colour.use_display_values(scene)
     if message:
         info(message)
@@ -186,7 +186,7 @@ def _take_off(obj) -> bool:
             if charcoal_material.is_charcoal(slot.material):
                 slot.material = None
         info(f"{obj.name!r}: no record of its materials from before Charcoal; its slots are left empty")
-    simplify.update(obj, "off", 0)
+    form.remove(obj)
     return True
 
 
@@ -252,7 +252,7 @@ def configure(material, scene=None, **changes) -> CharcoalSettings:
     charcoal_material.set_settings(material, settings, scene)
     if {"simplify", "simplify_iterations"} & set(changes):
         for obj in users:
-            simplify.update(obj, settings.simplify, settings.simplify_iterations)
+            form.update(obj, settings.simplify, settings.simplify_iterations)
     originals.purge(kinds=("images",))  # a texture swapped out is dropped, not left to pile up
     return settings
 

@@ -45,6 +45,8 @@ OUTPUT_NODE = "Material Output"
 TABLE_WAVER, TABLE_BOW = 1.5, 2.0
 # The smoothed shading normal a Geometry Nodes modifier writes (object space), if any.
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
+# Faces the Charcoal Form modifier found flat (1; 0 curved, and where there is no modifier).
+FLAT_ATTRIBUTE = "charcoal_flat"
 # Float AOVs (view-layer passes) the material writes, for compositing (the paper registers them).
 AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone", "charcoal_chalk")
 # A colour AOV for the sheet's contour: the view-space shading normal's x and y, and 1 / depth
@@ -135,11 +137,28 @@ def _reflected(g: Graph, shade):
     return g.math("MAXIMUM", shade, back, name="Shade With Reflection")
 
 
-def _grain_position(g: Graph, space: str):
+def _object_scale(g: Graph):
+    """Each object's own scale (x, y, z), the lengths of its axes carried into the world: a
+    shared material's Object coordinates are the mesh's, before the object's scale, so a book
+    scaled to (1.4, 0.9, 0.2) had strokes five times shorter up its faces than along them, and
+    so had every other object that took the plane and scale from it."""
+    lengths = {}
+    for axis, unit in zip("XYZ", ((1.0, 0.0, 0.0), (0.0, 1.0, 0.0), (0.0, 0.0, 1.0))):
+        carried = g.add("ShaderNodeVectorTransform", f"Object {axis} Axis", {"vector_type": "VECTOR",
+                        "convert_from": "OBJECT", "convert_to": "WORLD"}, Vector=unit)["Vector"]
+        lengths[axis] = g.add("ShaderNodeVectorMath", f"Object {axis} Scale", {"operation": "LENGTH"},
+                              Vector=carried)["Value"]
+    return g.add("ShaderNodeCombineXYZ", "Object Scale", **lengths)["Vector"]
+
+
+def _grain_position(g: Graph, space: str, object_scale=None):
     if space == "uv":
         source = g.add("ShaderNodeUVMap", "Grain UV")["UV"]
     else:
         source = g.add("ShaderNodeTexCoord", "Texture Coordinate")["Window" if space == "screen" else "Object"]
+    if space == "object":
+        source = g.add("ShaderNodeVectorMath", "Scaled Object Position", {"operation": "MULTIPLY"},
+                       Vector=source, Vector_001=object_scale)["Vector"]
     # Rotation and scale are socket values: the object plane, the UV scale, or the driven frame size.
     return g.add("ShaderNodeMapping", MAPPING_NODE, {"vector_type": "POINT"}, "Grain Mapping (pixels)",
                  Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
@@ -262,7 +281,7 @@ def _turned_per_object(g: Graph, position, form_normal):
                          Vector=form_normal, Angle=angle)["Vector"]
 
 
-def _form_normal(g: Graph, space: str, normal):
+def _form_normal(g: Graph, space: str, normal, object_scale=None):
     """The shading normal in the grain's plane (its x, y tell which way the outline runs):
     object grain, the object's normal through the grain plane's rotation and scale (so it stays
     on the surface as the camera moves, like the strokes); screen grain, the view's normal;
@@ -274,6 +293,9 @@ def _form_normal(g: Graph, space: str, normal):
                                                                         "convert_to": "CAMERA"}, Vector=normal)["Vector"]
     local = g.add("ShaderNodeVectorTransform", "Form Object Normal", {"vector_type": "NORMAL", "convert_from": "WORLD",
                                                                        "convert_to": "OBJECT"}, Vector=normal)["Vector"]
+    # In the object's scaled coordinates (those the strokes are laid in) a normal goes by 1 / scale.
+    local = g.add("ShaderNodeVectorMath", "Form Scaled Normal", {"operation": "DIVIDE"}, Vector=local,
+                  Vector_001=object_scale)["Vector"]
     return g.add("ShaderNodeMapping", FORM_PLANE_NODE, {"vector_type": "NORMAL"}, "Form Plane (the grain plane)",
                  Vector=local, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
@@ -367,7 +389,8 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     geometry = g.add("ShaderNodeNewGeometry", "Geometry")
     normal = _shading_normal(g, geometry)
     shade = _reflected(g, _light_stage(g, light, geometry, normal))
-    position = _grain_position(g, space)
+    object_scale = _object_scale(g) if space == "object" else None
+    position = _grain_position(g, space, object_scale)
     table = table_weight = None
     if light == "shadow" and mode == "strokes":
         table, table_weight = _table_place(g, geometry), _table_weight(g)
@@ -377,9 +400,11 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     lookup = {"Shade": shade, "Curve Shade": curve["Value"], "Grain Position": position}
     if mode == "strokes":
-        lookup["Grain Position"], form = _turned_per_object(g, position, _form_normal(g, space, normal))
+        lookup["Grain Position"], form = _turned_per_object(g, position, _form_normal(g, space, normal, object_scale))
         if form is not None:  # UV grain has no plane to turn in
             lookup["Form Normal"] = form
+            lookup["Flat"] = g.add("ShaderNodeAttribute", "Flat Faces", {"attribute_type": "GEOMETRY",
+                                                                        "attribute_name": FLAT_ATTRIBUTE})["Fac"]
     enhance = g.add("ShaderNodeGroup", ENHANCE_NODE, {"node_tree": Ref("node_group", ENHANCE)}, **lookup)
     if mode == "paper":
         # Closest: the CET is already blurred at texel scale and drawn at about a texel per pixel,

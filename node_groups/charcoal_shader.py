@@ -23,8 +23,8 @@ SMUDGE = "Charcoal Smudge"
 # Bump when a group's nodes, links or interface change: saved files with an older group get it
 # rebuilt. 2: the inputs' ranges come from the settings table (Stroke Angle got its range).
 # 3: Stroke Position output (strokes grain mode), Rubbed Grain and Smudge Shade inputs.
-# 4: Form Normal and Follow Form (hatching that turns with the form).
-ENHANCE_VERSION = 4
+# 4: Form Normal and Follow Form (hatching that turns with the form). 5: Flat (planes keep the angle).
+ENHANCE_VERSION = 5
 SMUDGE_VERSION = 3
 
 
@@ -34,20 +34,29 @@ def _socket(name: str) -> dict:
 
 
 FORM_STEP = 0.5235988  # 30 degrees: the hatching turns towards the form in whole steps
+PLANE_CROSSING = 0.7853982  # 45 degrees: the least angle between a plane's hatching and its outline
 
 
 def _form_angle(g: Graph, angle):
-    """The stroke angle turned, in steps, towards the outline's direction where the surface
-    turns away from the view: an artist's hatching that wraps round a form instead of one
-    diagonal across it. "Form Normal" is the shading normal in the grain plane (x, y); where it
-    faces the view (short x, y) the strokes keep the drawing's angle. Whole steps, not a smooth
-    turn: the grain position is turned about the plane's origin, so a smoothly varying angle
-    would shear the strokes; within a step they stay straight, and a step's border is where
-    one patch of hatching meets the next. Unlinked (the paper's lookup), the angle is unchanged.
-    Returns the angle and how far it follows the form (0..1, for the strokes' regions)."""
+    """The stroke angle turned towards the outline's direction where a curved surface turns away
+    from the view, and away from it on a flat one: an artist's hatching wraps round a form but
+    crosses a plane. "Form Normal" is the shading normal in the grain plane (x, y); where it
+    faces the view (short x, y) the strokes keep the drawing's angle. "Flat" (the Charcoal Form
+    modifier's flat faces) picks the rule.
+
+    Curved: whole steps, not a smooth turn, since the grain position is turned about the plane's
+    origin and a smoothly varying angle would shear the strokes; within a step they stay
+    straight, and a step's border is where one patch of hatching meets the next.
+    Flat: a plane's normal is one, so any turn keeps its strokes straight: they are turned just
+    far enough to cross the outline at PLANE_CROSSING or more. Turned along it (or left at an
+    object's angle that happened to lie near it), a box's long faces seen obliquely were hatched
+    along their long edges, and every viewer called them "wood grain".
+    Unlinked (the paper's lookup), the angle is unchanged. Returns the angle and how far it
+    follows the form (0..1, for the strokes' regions)."""
     form = g.add("ShaderNodeSeparateXYZ", "Form Normal", Vector=g.input(
         "Form Normal", "VECTOR", default=(0.0, 0.0, 0.0), description="Shading normal in the grain plane"))
     follow = g.input("Follow Form", description="0 one angle, 1 strokes along the outline", **_socket("Follow Form"))
+    flat = g.input("Flat", default=0.0, min=0.0, max=1.0, description="1 on a flat face (its hatching crosses it)")
     # (x + 1e-6: atan2(0, 0) is undefined in GLSL, and a normal facing the view straight on has it.)
     away = g.math("ADD", form["X"], 1e-6, name="Normal X Off Zero")
     outline = g.math("ADD", g.math("ARCTAN2", form["Y"], away, name="Normal Angle"), 1.5707963, name="Outline Angle")
@@ -58,10 +67,23 @@ def _form_angle(g: Graph, angle):
                                                                    name="Normal Y Squared"), name="Normal XY Squared")
     sideways = g.math("SQRT", squared, name="Sideways")  # 0 facing the view, 1 edge-on
     turning = g.clamp(g.math("MULTIPLY_ADD", sideways, 2.5, -0.6, name="Turning Away"), name="Turning")
-    wanted = g.math("MULTIPLY", g.math("MULTIPLY", turn, turning, name="Turn Where Turning"), follow, name="Wanted Turn")
-    steps = g.math("ROUND", g.math("DIVIDE", wanted, FORM_STEP, name="Turn Steps"), name="Whole Steps")
     following = g.math("MULTIPLY", turning, follow, name="Following Form")
-    return g.math("MULTIPLY_ADD", steps, FORM_STEP, angle, name="Form Angle"), following
+    curved = g.math("MULTIPLY", following, g.math("SUBTRACT", 1.0, flat, name="Curved Here"), name="Following Curve")
+    steps = g.math("ROUND", g.math("DIVIDE", g.math("MULTIPLY", turn, curved, name="Wanted Turn"), FORM_STEP,
+                                   name="Turn Steps"), name="Whole Steps")
+    # Flat: away from the outline by what the strokes lack of PLANE_CROSSING (0 if they cross enough).
+    short = g.math("MAXIMUM", g.math("SUBTRACT", PLANE_CROSSING, g.math("ABSOLUTE", turn, name="Off Outline"),
+                                     name="Crossing Short"), 0.0, name="Crossing Lacking")
+    side = g.math("SIGN", g.math("ADD", turn, 1e-6, name="Turn Off Zero"), name="Outline Side")
+    # A plane's outline direction is well defined unless it faces the view squarely (a steeper
+    # ramp than a curve's), and half of Follow Form already crosses it fully.
+    seen_aslant = g.clamp(g.math("MULTIPLY", sideways, 8.0, name="Plane Aslant"), name="Plane Seen Aslant")
+    crossing_wanted = g.math("MULTIPLY", g.clamp(g.math("MULTIPLY", follow, 2.0, name="Crossing Asked")),
+                             g.math("MULTIPLY", seen_aslant, flat, name="Plane Here"), name="Crossing Wanted")
+    crossing = g.math("MULTIPLY", g.math("MULTIPLY", short, side, name="Away From Outline"), crossing_wanted,
+                      name="Plane Turn")
+    turned = g.math("MULTIPLY_ADD", steps, FORM_STEP, angle, name="Curve Angle")
+    return g.math("SUBTRACT", turned, crossing, name="Form Angle"), following
 
 
 def enhance_spec():

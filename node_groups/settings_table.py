@@ -234,7 +234,7 @@ MATERIAL = (
     Setting("object_plane", "vector3", (-1.5707963, 0.0, 0.0), hard=(-1e3, 1e3), unit="radians",
             help="object space: the grain plane (Euler XYZ), the camera's view plane when applied"),
     Setting("object_scale", "vector3", (100.0, 100.0, 100.0), hard=(1e-6, 1e9), unit="px/unit",
-            help="object space: pixels per object unit per axis at the framing when applied"),
+            help="object space: pixels per unit of the object's scaled axes at the framing when applied"),
     Setting("uv_scale", "float", 1024.0, hard=(1e-3, 1e7), unit="px/UV unit", help="uv space: pixels per UV unit"),
     Setting("smudge", "float", 0.0, hard=(0.0, 1.0), animates=True, node=SMUDGE_NODE, socket="Smudge",
             flag="--smudge", help="0 grainy strokes only .. 1 the paper's smudged look",

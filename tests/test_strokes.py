@@ -243,6 +243,46 @@ def test_hatching_turns_with_the_form_near_the_outline(bpy_module, tmp_path):
     assert min(share(*rims[side]) for side in ("left", "right", "top", "bottom")) >= 0.3
 
 
+def test_a_plane_seen_aslant_is_hatched_across_its_outline(bpy_module, tmp_path):
+    """Flat faces keep the drawing's hatching, turned only to cross their outline: a plane tilted
+    away from the view (its outline level on screen) with the drawing's angle 10 degrees off
+    level is hatched at 45 or more degrees to it, not turned along it as a curved surface would
+    be (viewers called a box's long faces hatched along their edges "wood grain")."""
+    from charcoal.charcoal_addon import api
+
+    scene, plane, _ = _flat_plane(bpy_module, size=160)
+    plane.rotation_euler = (math.radians(30.0), 0.0, 0.0)  # its normal 60 degrees off the view, up
+    bpy_module.context.view_layer.update()
+    common = dict(FLAT_TONE, direction_variety=0.0, size_variety=0.0, stroke_angle=10.0, stage="grain")
+    middle = slice(40, 120)
+    api.apply([plane], follow_form=1.0, **common)
+    crossing = _stroke_direction(render(tmp_path, "crossing", scene)[middle, middle])
+    assert _turn(crossing, 0.0) >= 35.0, crossing  # across the level outline (45 in the plane) ...
+    assert _turn(crossing, 10.0) >= 25.0, crossing  # ... turned from the drawing's angle to do it
+
+
+def test_objects_scaled_unlike_the_first_get_strokes_of_the_same_shape(bpy_module, tmp_path):
+    """A shared material takes its grain plane from the first object, but each object's strokes
+    are laid in its own scaled coordinates: a plane beside one squashed to a quarter of its
+    height has strokes at the drawing's angle and of the same width (not squashed in turn)."""
+    from charcoal.charcoal_addon import api
+
+    scene, plane, _ = _flat_plane(bpy_module, size=160)
+    tilt = (math.radians(30.0), 0.0, 0.0)  # aslant, so a plane's hatching has one direction (crossing)
+    plane.rotation_euler, plane.scale, plane.location.x = tilt, (0.25, 0.5, 1.0), 2.6
+    bpy_module.ops.mesh.primitive_plane_add(size=20.0, rotation=tilt, location=(-2.6, 0.0, 0.0))
+    squashed = bpy_module.context.active_object
+    squashed.scale = (0.25, 0.125, 1.0)  # a quarter of the other's height
+    bpy_module.context.view_layer.update()
+    api.apply([squashed, plane], **FLAT_TONE, direction_variety=0.0, size_variety=0.0, follow_form=1.0,
+              stroke_angle=45.0, stage="grain")
+    image = render(tmp_path, "both", scene)
+    left, right = image[72:88, 10:70], image[40:120, 90:150]
+    for patch in (left, right):
+        assert _turn(_stroke_direction(patch), 45.0) <= 15.0, _stroke_direction(patch)
+    assert 1 / 1.5 <= _mark_width(left) / _mark_width(right[32:48]) <= 1.5, (_mark_width(left), _mark_width(right))
+
+
 def test_the_underlayer_greys_the_gaps_between_the_strokes_in_the_darks(lit_sphere, tmp_path):
     """Darks are built up, not stencilled: under the strokes a tone is laid where the tone is
     dark, so the gaps between strokes there are grey rather than bare paper (viewers: "sharp-edged

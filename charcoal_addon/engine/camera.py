@@ -44,6 +44,9 @@ def object_grain_plane(scene, obj) -> tuple:
     if scene.camera is not None:
         view = scene.camera.matrix_world.to_quaternion()
         rotation = view.inverted() @ rotation
+    if min(abs(s) for s in obj.matrix_world.to_scale()) < 1e-9:
+        raise ValueError("its scale is zero along an axis")
+    # Per world unit: the material scales each object's coordinates by its own scale, so objects
+    # of a shared material scaled unlike the first one get strokes of the same size and shape.
     per_unit = pixels_per_unit(scene, obj.matrix_world.translation)
-    scale = tuple(per_unit * abs(s) for s in obj.matrix_world.to_scale())
-    return tuple(rotation.to_euler("XYZ")), scale
+    return tuple(rotation.to_euler("XYZ")), (per_unit,) * 3
