@@ -174,7 +174,10 @@ PRESETS = {
     # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus). Rubbed
     # 0.6 of the way: fully rubbed, spheres read as "smooth photographic gradients with speckle on
     # top"; at 0.6 the strokes along the form show through (it won a side-by-side, session 7).
-    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.8, hatching=0.5, smudge=0.6, underlayer=0.45),
+    # Paper left from 0.65 (it was 0.8): rubbed up to the lights, every viewer of the flat-box
+    # scenes called the smudged drawing "marble", "a painterly filter", "no light area left as
+    # clean paper" (two rounds, session 11).
+    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.65, hatching=0.5, smudge=0.6, underlayer=0.45),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).
     # Its lights' edge made ragged by the tone jitter (a hard iso-line of the shade read as

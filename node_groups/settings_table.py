@@ -186,8 +186,8 @@ MATERIAL = (
             help="strokes: how far the strokes' size changes from one region of a figure to the next (1: from 0.7x "
             "to 1.4x; 0: one size)", section="Strokes", label="Size Variety"),
     Setting("follow_form", "float", 0.8, hard=(0.0, 1.0), animates=True, node=ENHANCE_NODE, socket="Follow Form",
-            flag="--follow-form", help="strokes: how far the hatching turns, in steps, to run along the form's "
-            "outline where it turns away (0: one angle per object)", section="Strokes", label="Follow Form"),
+            flag="--follow-form", help="strokes: how far the hatching turns, in steps, to run along a curved "
+            "form's outline where it turns away; flat faces are crossed instead (0: one angle per object)", section="Strokes", label="Follow Form"),
     Setting("tone_jitter", "float", 0.0, hard=(0.0, 0.5), animates=True, node=JITTER_NODE, socket="Value_001",
             flag="--tone-jitter", help="strokes: how far the hand wavers where a tone ends (ragged edges of toon bands)",
             section="Strokes", label="Tone Jitter"),

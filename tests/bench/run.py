@@ -194,11 +194,13 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
 
 
 def bench_simplify() -> list[dict]:
-    """The normal smoothing's cost: once per mesh change (the modifier's evaluation), against
-    evaluating the same mesh without it; and a steady render with it, against one without."""
+    """The Charcoal Form modifier's cost: once per mesh change (its evaluation) with the flat
+    faces alone and with simplify's blurred normal, each against the same mesh change without
+    the modifier; and a steady render with simplify, against one with the flat faces alone."""
     import bpy
 
     from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import form
 
     if not have_bunny("the simplify rows"):
         return []
@@ -210,18 +212,26 @@ def bench_simplify() -> list[dict]:
             obj.data.update()  # a mesh change: the modifier runs again
         bpy.context.evaluated_depsgraph_get().update()
 
-    plain = best_of(evaluate, repeat=5)
+    flat_only = best_of(evaluate, repeat=5)
     bpy.ops.render.render(write_still=False)  # warm: the first render after a change uploads the mesh
     steady_plain = _render_seconds(bpy, repeat=3)
+    for obj in objects:
+        form.remove(obj)
+    bare = best_of(evaluate, repeat=5)
     api.configure(mat, simplify="on")
     smoothed = best_of(evaluate, repeat=5)
     bpy.ops.render.render(write_still=False)
     steady_smoothed = _render_seconds(bpy, repeat=3)
-    return [{"name": f"simplify: mesh change, bunny {triangles // 1000}k tris", "seconds": smoothed,
-             "baseline": "the same mesh change without it", "baseline_seconds": plain, "ratio": smoothed / plain},
+    mesh = f"bunny {triangles // 1000}k tris"
+    return [{"name": f"flat faces: mesh change, {mesh}", "seconds": flat_only,
+             "baseline": "the same mesh change without the modifier", "baseline_seconds": bare,
+             "ratio": flat_only / bare},
+            {"name": f"simplify (and flat faces): mesh change, {mesh}", "seconds": smoothed,
+             "baseline": "the same mesh change without the modifier", "baseline_seconds": bare,
+             "ratio": smoothed / bare},
             {"name": "simplify: steady render (no mesh change)", "seconds": steady_smoothed,
-             "baseline": "render without it", "baseline_seconds": steady_plain, "ratio": steady_smoothed / steady_plain,
-             "aim": "~1 (cached per mesh change)"}]
+             "baseline": "render with the flat faces alone", "baseline_seconds": steady_plain,
+             "ratio": steady_smoothed / steady_plain, "aim": "~1 (cached per mesh change)"}]
 
 
 def bench_coherence(size=192) -> list[dict]:
