@@ -78,6 +78,6 @@ def test_removing_charcoal_takes_the_modifier_off_and_keeps_the_users_own(bpy_mo
 def test_a_files_simplify_modifier_from_before_is_replaced(bpy_module):
     bpy = bpy_module
     cube = bpy.data.objects["Cube"]
-    cube.modifiers.new("Charcoal Simplify", "NODES")  # what 0.2 left on a dense mesh
+    cube.modifiers.new("Charcoal Simplify", "NODES")  # what an earlier version left on a dense mesh
     api.apply([cube])
     assert [m.name for m in cube.modifiers] == [form.MODIFIER]

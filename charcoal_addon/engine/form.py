@@ -13,7 +13,7 @@ from ...node_groups.surface_form import form_spec
 from .node_builder import ensure_group
 
 MODIFIER = "Charcoal Form"
-OLD_MODIFIERS = ("Charcoal Simplify",)  # the modifier's name before 0.3 (dense meshes only)
+OLD_MODIFIERS = ("Charcoal Simplify",)  # its name before it marked flat faces (dense meshes only)
 DENSE_VERTICES = 20000  # above this a mesh is treated as a scan by `simplify = auto`
 
 
@@ -26,9 +26,7 @@ def wants_simplify(obj, mode: str) -> bool:
 
 def update(obj, mode: str, iterations: int) -> None:
     """Give `obj` the modifier for these simplify settings (a file's older one replaced)."""
-    for name in OLD_MODIFIERS:
-        if name in obj.modifiers:
-            obj.modifiers.remove(obj.modifiers[name])
+    _remove_named(obj, OLD_MODIFIERS)
     group, _ = ensure_group(form_spec(iterations if wants_simplify(obj, mode) else 0))
     if hasattr(group, "is_modifier"):
         group.is_modifier = True
@@ -41,6 +39,10 @@ def update(obj, mode: str, iterations: int) -> None:
 
 def remove(obj) -> None:
     """Take the modifier (and a file's older one) off `obj`."""
-    for name in (MODIFIER, *OLD_MODIFIERS):
+    _remove_named(obj, (MODIFIER, *OLD_MODIFIERS))
+
+
+def _remove_named(obj, names) -> None:
+    for name in names:
         if name in obj.modifiers:
             obj.modifiers.remove(obj.modifiers[name])
