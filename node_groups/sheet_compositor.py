@@ -4,7 +4,9 @@ Per pixel of the rendered frame, in display values (the 'Standard' view transfor
 
     d      = 1 - luminance                      darkness of the drawing
     dep    = h ^ ((1 - d) / d)                  h: the tooth, uniform in (0, 1)
-    d_eff  = d + tooth x (1 - FILLED d) x (dep - d)  charcoal where it is caught (pressed: filled)
+    d_eff  = d + tooth x (1 - FILLED d) x min(1, LIGHT_TOUCH d) x (dep - d)
+                                                charcoal where it is caught (pressed: filled;
+                                                touched lightly: less of it on the peaks)
     c_eff  = c + tooth x (h ^ ((1 - c) / c) - c)  c: the material's charcoal_chalk AOV
     sheet  = mix(colour, lum(colour), 1 - l) x bump x (1 - d_eff), then mixed towards white by c_eff
              (l: the lightness with the contour; the charcoal is black, not the paper's hue)
@@ -41,6 +43,7 @@ CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 1.0, 0.7, 0.6
 # into dots (0.45 for every line: faint lines "dissolve into dotted noise rather than a dragged
 # line"; 0.8: "a chain of even dots").
 LINE_TOOTH, LINE_TOOTH_DARK = 0.15, 0.6
+LIGHT_TOUCH = 3.0  # the tooth's full share from darkness 1 / LIGHT_TOUCH; lighter, in proportion
 FILLED = 0.6  # how much of the tooth the heaviest charcoal fills (tooth share x (1 - FILLED x darkness))
 UNEVEN_RELIEF = 0.5  # how far the relief's depth strays from the sheet's depth (0.5: half to 1.5 of it)
 UNEVEN_LIGHT = 0.03  # how much darker the sheet is where it is least light
@@ -202,6 +205,12 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     # uniform, directionless speckle fill").
     pressed = g.math("MULTIPLY", tooth, g.math("MULTIPLY_ADD", darkness, -FILLED, 1.0, name="Tooth Left"),
                      name="Tooth Where Pressed")
+    # Touched lightly, less of it is caught: the deposit of a light passage is near-black dots on
+    # the highest peaks, which every viewer named "salt-and-pepper noise", "lone dots" (session
+    # 11). A share, not a cap, so the passage's mean tone is kept.
+    touched = g.math("MINIMUM", g.math("MULTIPLY", darkness, LIGHT_TOUCH, name="Light Touch"), 1.0,
+                     name="Light Touch Most")
+    pressed = g.math("MULTIPLY", pressed, touched, name="Tooth Where Touched")
     charcoal = caught(g, darkness, height, pressed, "Charcoal")
     chalk_wanted = g.math("MINIMUM", g.math("MULTIPLY", clamp01(g, chalk, "Clamp Chalk"), chalk_amount,
                                             name="Chalk Asked"), CHALK_MOST, name="Chalk Wanted")

@@ -277,3 +277,22 @@ def test_the_shadow_sides_contour_is_lost_in_stretches(bpy_module, tmp_path):
     arcs = np.array(arcs)
     assert (arcs > 0.1).mean() >= 0.5, arcs.round(2)  # found over most of it
     assert (arcs < 0.04).mean() >= 0.1, arcs.round(2)  # and lost for stretches
+
+
+def test_light_passages_are_touched_by_the_tooth_not_peppered(bpy_module, tmp_path):
+    """A light passage keeps its tone on the tooth but is not broken into dark specks: the tooth
+    takes less of a light passage (its deposit would put near-black dots on the highest peaks,
+    the "salt-and-pepper noise" viewers named in every round), while the mid tones keep theirs."""
+    from charcoal.charcoal_addon import api
+
+    scene, _ = _lit_sphere(bpy_module)
+    plain = render(tmp_path, "plain", scene)
+    api.add_paper(scene, depth=0.0, edges=False)  # the tooth alone: no relief, no contour
+    papered = render(tmp_path, "papered", scene)
+    light = (plain > 0.8) & (plain < 0.97)
+    assert light.sum() > 200
+    change = plain - papered  # the darkening by the tooth
+    # Darkened by more than 0.15: 10.5% of the light passage's pixels with the tooth's full share,
+    # 2.8% touched lightly.
+    assert (change[light] > 0.15).mean() <= 0.05
+    assert abs(change[light].mean()) < 0.06  # the tone survives (the off-white sheet: about 0.04)
