@@ -24,7 +24,8 @@ SMUDGE = "Charcoal Smudge"
 # rebuilt. 2: the inputs' ranges come from the settings table (Stroke Angle got its range).
 # 3: Stroke Position output (strokes grain mode), Rubbed Grain and Smudge Shade inputs.
 # 4: Form Normal and Follow Form (hatching that turns with the form). 5: Flat (planes keep the angle).
-ENHANCE_VERSION = 5
+# 6: a flat face is hatched one way (no regions of the second direction on it).
+ENHANCE_VERSION = 6
 SMUDGE_VERSION = 3
 
 
@@ -51,8 +52,8 @@ def _form_angle(g: Graph, angle):
     far enough to cross the outline at PLANE_CROSSING or more. Turned along it (or left at an
     object's angle that happened to lie near it), a box's long faces seen obliquely were hatched
     along their long edges, and every viewer called them "wood grain".
-    Unlinked (the paper's lookup), the angle is unchanged. Returns the angle and how far it
-    follows the form (0..1, for the strokes' regions)."""
+    Unlinked (the paper's lookup), the angle is unchanged. Returns the angle and how far the
+    main direction holds (0..1: following the form, or on a flat face; for the strokes' regions)."""
     form = g.add("ShaderNodeSeparateXYZ", "Form Normal", Vector=g.input(
         "Form Normal", "VECTOR", default=(0.0, 0.0, 0.0), description="Shading normal in the grain plane"))
     follow = g.input("Follow Form", description="0 one angle, 1 strokes along the outline", **_socket("Follow Form"))
@@ -83,7 +84,11 @@ def _form_angle(g: Graph, angle):
     crossing = g.math("MULTIPLY", g.math("MULTIPLY", short, side, name="Away From Outline"), crossing_wanted,
                       name="Plane Turn")
     turned = g.math("MULTIPLY_ADD", steps, FORM_STEP, angle, name="Curve Angle")
-    return g.math("SUBTRACT", turned, crossing, name="Form Angle"), following
+    # A plane is hatched one way, as an artist lays a face: regions of the texture's second
+    # direction on a book's front read as dabs every which way ("marble", session 12), and only
+    # the main direction is the one turned to cross the outline.
+    one_way = g.math("MAXIMUM", following, flat, name="Following Or Flat")
+    return g.math("SUBTRACT", turned, crossing, name="Form Angle"), one_way
 
 
 def enhance_spec():

@@ -24,12 +24,17 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 7  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
+STROKES_VERSION = 8  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
 # Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes; 6: the rub a soft
 # ramp (no blobs), chalk gathered in the brightest part;
-# 7: chalk hatched along the main strokes
+# 7: chalk hatched along the main strokes; 8: the rub nearly even (its streaks at 0.2, the smudge's at +-0.15)
 UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
-RUB_SPREAD = 1.5  # how far the rubbed field's streaks spread the rubbed tone about its mean
+# How far the rubbed field's streaks spread the rubbed tone about its mean, and the smudge's
+# darkening about its own (+- this): at 1.5 and 0.7 the rub was light grey with dark soft dabs, which every
+# viewer of a smudged flat box called "marble" (sessions 9-11); nearly even, the rub reads as
+# charcoal rubbed in, the strokes on top and the tooth's pits keep it from an airbrush gradient.
+RUB_SPREAD = 0.2
+SMUDGE_STREAKS = 0.15
 CHALK_MOST_STROKES = 0.8  # the share of the main field's strokes laid in chalk at full light
 
 
@@ -135,7 +140,7 @@ def strokes_spec():
     # strokes stay visible through it and bare paper stays bare.
     # Rubbed by a finger along the strokes: the darkening follows the rubbed field (mean 1), so the
     # multiply is streaked, not the smooth gradient viewers called "airbrush under a grain filter".
-    streaks = g.math("MULTIPLY_ADD", rubbed_field, 1.4, 0.3, name="Smudge Streaks")
+    streaks = g.math("MULTIPLY_ADD", rubbed_field, 2.0 * SMUDGE_STREAKS, 1.0 - SMUDGE_STREAKS, name="Smudge Streaks")
     smudge_shade = _unit(g, "SUBTRACT", 1.0, g.math("MULTIPLY", g.math("MULTIPLY", g.math(
         "SUBTRACT", 1.0, tone, name="Tone Darkness"), smudge_depth, name="Smudge Darkening"), streaks,
         name="Streaked Darkening"), name="Smudge Shade")

@@ -131,6 +131,27 @@ def _mark_width(image: np.ndarray) -> float:
     return float(np.mean(widths))
 
 
+ACROSS_STEPS = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 1), (1, 2), (2, -1), (1, -2))
+
+
+def _width_across(image: np.ndarray) -> float:
+    """The marks' width across them: as `_mark_width`, along eight directions of the pixel grid,
+    the smallest (the strokes of a flat face run one way, so an axis can lie along them)."""
+    dark = (image < 0.6).astype(float)
+    a = dark - dark.mean()
+    var = (a * a).mean()
+    widths = []
+    for dx, dy in ACROSS_STEPS:
+        before = 1.0
+        for lag in range(1, 40):
+            now = (a * np.roll(a, (lag * dy, lag * dx), axis=(0, 1))).mean() / var
+            if now < 0.5:
+                widths.append(math.hypot(dx, dy) * (lag - 1 + (before - 0.5) / (before - now)))
+                break
+            before = now
+    return min(widths)
+
+
 def _flat_plane(bpy, size: int = SIZE):
     """A plane facing the camera, filling the frame: (scene, plane, camera)."""
     from charcoal.charcoal_addon.batch import scene_setup
@@ -173,7 +194,7 @@ def test_strokes_keep_their_width_on_screen_when_the_camera_zooms(bpy_module, tm
 
 def test_stroke_size_changes_from_region_to_region(bpy_module, tmp_path):
     """Size variety: one flat tone is drawn with larger strokes in some parts of the surface and
-    finer ones in others; at 0 the strokes are one size all over."""
+    finer ones in others; at 0 only the broad strokes' regions differ from the rest."""
     from charcoal.charcoal_addon import api
 
     scene, plane, _ = _flat_plane(bpy_module, size=192)
@@ -182,8 +203,10 @@ def test_stroke_size_changes_from_region_to_region(bpy_module, tmp_path):
     for variety in (0.0, 2.0):
         api.configure(mat, size_variety=variety)
         image = render(tmp_path, f"variety_{variety}", scene)
-        widths = [_mark_width(image[y:y + 48, x:x + 48]) for y in range(0, 192, 48) for x in range(0, 192, 48)]
-        spreads[variety] = max(widths) / min(widths)
+        # Overlapping patches, and the widest quarter against the finest: one patch's count of
+        # strokes is small, so its extremes are noise.
+        widths = np.sort([_width_across(image[y:y + 64, x:x + 64]) for y in range(0, 129, 32) for x in range(0, 129, 32)])
+        spreads[variety] = widths[-6:].mean() / widths[:6].mean()
     assert spreads[2.0] >= 1.6 and spreads[2.0] >= 1.3 * spreads[0.0], spreads
 
 
