@@ -32,10 +32,11 @@ LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretche
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
 # (below 1, so even the fullest chalk breaks on the tooth: viewers took solid chalk for
-# "posterized specular highlights"). All of it on the tooth, at most 0.6 of it: at 0.6 / 0.8 /
-# 0.8 the highlights were "opaque white strokes with sharp edges, like a digital brush, with no
-# chalk grain"; broken on the peaks, they won a side-by-side from either side (session 8).
-CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 1.0, 0.7, 0.6
+# "posterized specular highlights"). At 0.6 / 0.8 / 0.8 the highlights were "opaque white strokes
+# with sharp edges, like a digital brush, with no chalk grain"; all of it on the tooth (1.0 / 0.7 /
+# 0.6) won a side-by-side from either side (session 8), but two viewers of session 12 saw that
+# chalk as "blocky white pixel specks", "salt noise, not dabs of chalk": 0.6 of it on the tooth.
+CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.6, 0.7, 0.6
 # How much of a line the tooth breaks, by the line's darkness: LINE_TOOTH + LINE_TOOTH_DARK x
 # darkness. A heavy line is the stick dragged over the paper and breaks on it (at 0.3 for every
 # line viewers saw "a smooth dark contour of even thickness all the way round, like a digital
@@ -44,7 +45,10 @@ CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 1.0, 0.7, 0.6
 # line"; 0.8: "a chain of even dots").
 LINE_TOOTH, LINE_TOOTH_DARK = 0.15, 0.6
 LIGHT_TOUCH = 3.0  # the tooth's full share from darkness 1 / LIGHT_TOUCH; lighter, in proportion
-FILLED = 0.6  # how much of the tooth the heaviest charcoal fills (tooth share x (1 - FILLED x darkness))
+# How much of the tooth the heaviest charcoal fills (tooth share x (1 - FILLED x darkness)): at 0.6
+# the darks were "smooth grey with the relief on top"; real darks keep white pits where the
+# charcoal skipped the paper's valleys (viewers, session 11).
+FILLED = 0.3
 UNEVEN_RELIEF = 0.5  # how far the relief's depth strays from the sheet's depth (0.5: half to 1.5 of it)
 UNEVEN_LIGHT = 0.03  # how much darker the sheet is where it is least light
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing

@@ -28,10 +28,12 @@ def test_relief_and_tooth_are_one_sheet():
     slope = np.roll(field, -1, axis=1) - np.roll(field, 1, axis=1)
     assert np.corrcoef(slope.ravel(), relief.ravel())[0, 1] > 0.5
     assert relief.dtype == np.float32 and 0.0 <= relief.min() and relief.max() <= 1.0
-    # And the tooth catches charcoal where the relief shows the grain in shadow (its light's side
-    # away), so the marks show the paper's own pattern; still uniform in (0, 1) for the deposit.
+    # And the tooth is the same grain: charcoal on its peaks, leaning a little to the side the
+    # relief shows in shadow (its light's side away), so the marks show the paper's own pattern
+    # without its emboss; still uniform in (0, 1) for the deposit.
     tooth = sheet_tooth(128, 128, "medium", light_angle=0.0)
-    assert np.corrcoef(tooth.ravel(), relief.ravel())[0, 1] < -0.5
+    assert np.corrcoef(tooth.ravel(), field.ravel())[0, 1] > 0.9
+    assert -0.4 < np.corrcoef(tooth.ravel(), relief.ravel())[0, 1] < -0.1
     assert abs(np.histogram(tooth, bins=10, range=(0, 1))[0] / tooth.size - 0.1).max() < 0.01
 
 

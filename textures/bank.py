@@ -29,9 +29,9 @@ from .strokes import check_stroke_params, strokes
 __all__ = ["CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "ensure_texture", "spec_from_dict"]
 
 MANIFEST = "bank.json"
-FORMAT_VERSION = 6  # bump when generation changes, so old caches are rebuilt (3: the tooth follows the relief;
+FORMAT_VERSION = 7  # bump when generation changes, so old caches are rebuilt (3: the tooth follows the relief;
 # 4: fine strokes in rows, the tooth leans less to the relief and is coarser; 5: the sheet's unevenness in the
-# wobble tile's blue; 6: hatching in groups, not chained end to end)
+# wobble tile's blue; 6: hatching in groups, not chained end to end; 7: the tooth leans less to the relief)
 
 
 @dataclass(frozen=True)

@@ -93,8 +93,11 @@ def _check(width, height, kind, coarseness, seed) -> tuple:
     return width, height, spec, coarseness, validate.seed(seed)
 
 
-TOOTH_SLOPE = 0.7  # the slope's weight in the tooth, against the height's 1 (at 1.5 viewers saw the darks
-# "embossed like an overlay": charcoal sits on the peaks, the slope only leans it to the shadowed side)
+# The slope's weight in the tooth, against the height's 1: charcoal sits on the peaks, the slope
+# only leans it to the shadowed side. At 1.5 viewers saw the darks "embossed like an overlay"; at
+# 0.7 still "the same raised relief on top of the darks, as if under a textured plastic film"
+# (three viewers, session 11); at 0.2 that was no longer named.
+TOOTH_SLOPE = 0.2
 
 
 def sheet_height(width: int, height: int, kind: str = "medium", coarseness=None, seed: int = 0) -> np.ndarray:

@@ -40,6 +40,10 @@ SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any 
 # called "an airbrush-style dot spray" at a shadow's end; the rest is the soft lamps' sampling noise).
 GROUND_TONES = ((0.0, 0.05), (0.32, 0.05), (0.35, 0.3), (0.635, 0.3), (0.655, 1.0), (1.0, 1.0))
 GROUND_STROKE_ANGLE = 20.0  # degrees from the picture's horizontal
+# Longer strokes than the figures' (texels): the table laid with a hand's repeated sweep. At the
+# figures' 18 viewers saw "the same short dashes at the same angle, as if stamped"; at 40 the longer
+# strokes won four side-by-sides of four ("the way a hand repeats a motion", session 12).
+GROUND_MARK_LENGTH = 40.0
 GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
@@ -237,7 +241,7 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0, table
     settings = settings.updated(grain_mode="strokes", operator="curve", curve=ground_tones(table_tone, settings.paper_light),
                                 tone_jitter=GROUND_JITTER,
                                 hatching=0.0, underlayer=0.0, direction_variety=0.0, follow_form=0.0,
-                                stroke_angle=GROUND_STROKE_ANGLE)
+                                stroke_angle=GROUND_STROKE_ANGLE, mark_length=GROUND_MARK_LENGTH)
     edge = table_edge(scene, objects, low) if table_line > 0 else None
     if edge is not None:
         settings = settings.updated(table_line=table_line, table_edge=edge)
