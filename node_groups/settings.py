@@ -184,18 +184,22 @@ PRESETS = {
     # "a render's highlight cut out at a threshold").
     "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12, tone_jitter=0.15),
     # Toon as a value study: three flat tones whose edges are ragged strokes, not cel-shading
-    # thresholds (viewers' word for two levels with hard edges).
-    "toon": CharcoalSettings(operator="step", levels=3, paper_light=0.9, hatching=0.3, smudge=0.3, tone_jitter=0.2,
-                             softness=0.15),  # section 6
+    # thresholds (viewers' word for two levels with hard edges). Crisp marks on the tooth, the
+    # lowest step drawn at its own tone: with soft-edged marks (softness 0.15), a smoother tooth
+    # (0.3) and lighter steps (paper light 0.9) three viewers of four named it "pencil",
+    # "graphite" first; crisp and on the tooth it scored 3.0 against 2.25 (session 12).
+    "toon": CharcoalSettings(operator="step", levels=3, paper_light=1.0, hatching=0.3, smudge=0.3, tone_jitter=0.2,
+                             softness=0.08),  # section 6
 }
 
 
 # The sheet a style is drawn on, where it needs its own (paper settings changes).
-# Smudged and toon ask less of the tooth: their mid greys, fully caught by a fine tooth, read
-# as "a stippled print" (viewers, round 8); rubbed charcoal fills the tooth's valleys.
+# Smudged asks less of the tooth: its mid greys, fully caught by a fine tooth, read as "a
+# stippled print" (viewers, round 8); rubbed charcoal fills the tooth's valleys. (Toon did too,
+# until its smoother marks read as "graphite", session 12.)
 # Every style names its tooth (None: the paper type's), so choosing one after another puts it back.
 # Rubbed, the lit side's contour is fainter (lit_line 0.25: it won side-by-sides on the bowl and on
 # the cow from either side, and one of two on the jug; on the other styles no preference held).
 STYLE_PAPER = {"light_sketch": {"tooth": None, "lit_line": 0.5}, "lightly_shaded": {"tooth": None, "lit_line": 0.5},
                "chalk": {"colour": "tan", "tooth": None, "lit_line": 0.5},
-               "smudged": {"tooth": 0.3, "lit_line": 0.25}, "toon": {"tooth": 0.3, "lit_line": 0.5}}
+               "smudged": {"tooth": 0.3, "lit_line": 0.25}, "toon": {"tooth": None, "lit_line": 0.5}}

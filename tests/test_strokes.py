@@ -284,6 +284,32 @@ def test_a_plane_seen_aslant_is_hatched_across_its_outline(bpy_module, tmp_path)
     assert _turn(crossing, 10.0) >= 25.0, crossing  # ... turned from the drawing's angle to do it
 
 
+def test_a_flat_face_is_hatched_one_way(bpy_module, tmp_path):
+    """A plane facing the view is hatched in one direction all over, as an artist lays a face:
+    no regions of the texture's second direction (62 degrees off), which on a book's front read
+    as dabs every which way ("marble")."""
+    from charcoal.charcoal_addon import api
+
+    scene, plane, _ = _flat_plane(bpy_module, size=192)
+    api.apply([plane], **FLAT_TONE, direction_variety=0.0, size_variety=0.0, stroke_angle=30.0, stage="grain")
+    image = render(tmp_path, "one_way", scene)
+    turns = [_turn(_stroke_direction(image[y:y + 48, x:x + 48]), 30.0) for y in range(0, 192, 48) for x in range(0, 192, 48)]
+    assert max(turns) <= 15.0, np.round(turns, 1)
+
+
+def test_a_smudged_flat_tone_is_rubbed_evenly(bpy_module, tmp_path):
+    """Smudged, a flat mid tone is charcoal rubbed in evenly with strokes on top, not light grey
+    with soft dark dabs (viewers of a smudged box: "marble"): blurred over a few strokes, the tone
+    varies little across the plane."""
+    from charcoal.charcoal_addon import api
+
+    scene, plane, _ = _flat_plane(bpy_module, size=192)
+    api.apply([plane], preset="smudged", **FLAT_TONE)
+    # (0.051 here; 0.075 with the rub's streaks spread 1.5 and regions of the second direction.)
+    blocks = block_means(render(tmp_path, "rubbed", scene), 32)
+    assert blocks.std() <= 0.062, blocks.std()
+
+
 def test_objects_scaled_unlike_the_first_get_strokes_of_the_same_shape(bpy_module, tmp_path):
     """A shared material takes its grain plane from the first object, but each object's strokes
     are laid in its own scaled coordinates: a plane beside one squashed to a quarter of its
