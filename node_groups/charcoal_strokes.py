@@ -30,9 +30,10 @@ STROKES_VERSION = 8  # 2: chalk laid in strokes; 3: softer chalk, sharper region
 # 7: chalk hatched along the main strokes; 8: the rub nearly even (its streaks at 0.2, the smudge's at +-0.15)
 UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
 # How far the rubbed field's streaks spread the rubbed tone about its mean, and the smudge's
-# darkening about its own (+- this): at 1.5 and 0.7 the rub was light grey with dark soft dabs, which every
-# viewer of a smudged flat box called "marble" (sessions 9-11); nearly even, the rub reads as
-# charcoal rubbed in, the strokes on top and the tooth's pits keep it from an airbrush gradient.
+# darkening about its own (+- this): at 1.5 and 0.7 the rub was light grey with dark soft dabs,
+# which every viewer of a smudged flat box called "marble" (sessions 9-11); nearly even, the rub
+# reads as charcoal rubbed in, the strokes on top and the tooth's pits keep it from an airbrush
+# gradient.
 RUB_SPREAD = 0.2
 SMUDGE_STREAKS = 0.15
 CHALK_MOST_STROKES = 0.8  # the share of the main field's strokes laid in chalk at full light

@@ -96,7 +96,8 @@ def _check(width, height, kind, coarseness, seed) -> tuple:
 # The slope's weight in the tooth, against the height's 1: charcoal sits on the peaks, the slope
 # only leans it to the shadowed side. At 1.5 viewers saw the darks "embossed like an overlay"; at
 # 0.7 still "the same raised relief on top of the darks, as if under a textured plastic film"
-# (three viewers, session 11); at 0.2 that was no longer named.
+# (three viewers, session 11). At 0.2 the next viewer did not name it; later ones called the
+# darks' grain "mottled noise with no stroke direction" instead (session 12).
 TOOTH_SLOPE = 0.2
 
 
