@@ -66,7 +66,8 @@ def strokes_spec():
     blend = g.input("Octave Blend", default=0.0, min=0.0, max=1.0, description="0 near, 1 far")
     region = g.input("Region", "COLOR", default=(0.5, 0.5, 0.5, 1.0), description="Low-frequency noise per region")
     following = g.input("Following Form", default=0.0, min=0.0, max=1.0,
-                        description="Where the hatching runs along the outline (from Charcoal Enhance)")
+                        description="Where the hatching keeps its main direction: along the outline, or "
+                                    "on a flat face (from Charcoal Enhance)")
     paper_light = g.input("Paper Light", **socket_options(MATERIAL, "Paper Light"),
                           description="Enhanced shade above which the paper is left bare")
     darkest = g.input("Darkest", **socket_options(MATERIAL, "Darkest"), description="Tone of the heaviest charcoal")
@@ -86,7 +87,8 @@ def strokes_spec():
     tone = _unit(g, "DIVIDE", enhanced, paper_light, name="Tone", label="Tone (1 = bare paper)")
     sharp = g.math("DIVIDE", 1.0, softness, name="Sharpness")
     # Region masks: the noise is near 0.5 on average; a steep ramp makes patches, not a blend.
-    # Where the hatching follows the form, the main field is the one that runs along the outline.
+    # Where the hatching follows the form, the main field is the one that runs along the outline;
+    # on a flat face it is the one turned to cross the outline.
     direction = g.math("MULTIPLY", _unit(g, "MULTIPLY_ADD", regions["Red"], 12.0, -5.5, name="Direction Region"),
                        g.math("SUBTRACT", 1.0, following, name="Free Of Form"), name="Direction Where Free")
     broad_region = _unit(g, "MULTIPLY_ADD", regions["Green"], 5.0, -2.3, name="Broad Region")
