@@ -166,8 +166,11 @@ PRESETS = {
     # The paper's left teapot: low density, high contrast, no smudge; lit silhouettes dissolve.
     # Half the size variety: its few strokes show the shading only where they are laid evenly
     # (the blurred drawing's rank correlation with C(N.L), 0.967 at one size, 0.944 at full variety).
+    # Finer marks (2 texels, the others' 3): at 3 its darks were "chunky, angular, cut-out-looking
+    # pieces", "a digital charcoal filter"; at 2 "fine, hair-like hatching that fades out", "charcoal
+    # or pencil sketch" (it won 3 of 3 decided side-by-sides, 5 undecided; session 13).
     "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.55, hatching=0.0, darkest=0.2, stroke_density=2.2,
-                                     smudge=0.0, underlayer=0.0, size_variety=0.5),
+                                     smudge=0.0, underlayer=0.0, size_variety=0.5, mark_width=2.0),
     # More paper left bare (0.6; at 0.7 "the box's face covered in an even, blotchy speckle": it won
     # a side-by-side from either side, session 7).
     "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.6, hatching=0.4, smudge=0.25),  # missile, pig
