@@ -317,3 +317,23 @@ def test_the_open_table_is_hatched_in_the_middle_of_the_frame_and_fades_out(bpy_
     assert toned[shadow].mean() <= bare[shadow].mean() + 0.01
     with pytest.raises(api.CharcoalError, match="table_tone"):
         api.add_ground(scene=scene, table_tone=1.5)
+
+
+def test_a_style_that_draws_up_to_white_leaves_the_far_table_bare(bpy_module, tmp_path):
+    """Toon draws up to a paper light of 1; its ground takes at most GROUND_PAPER_LIGHT, so the
+    open table's bare paper (held a hair under shade 1 here and there) draws no strokes far
+    from the figure (there were "short marks scattered in the empty paper")."""
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine.ground import GROUND_PAPER_LIGHT
+
+    scene, cube, sun, figure = _cube_scene(bpy_module, preset="toon")
+    assert api.settings_of(figure).paper_light == 1.0
+    bare = render(tmp_path, "bare", scene, samples=2)
+    assert api.settings_of(api.add_ground(scene=scene)).paper_light == GROUND_PAPER_LIGHT
+    drawn = render(tmp_path, "ground", scene, samples=2)
+    x, y = _ground_points()
+    outside = (np.abs(x) > 1.1) | (np.abs(y) > 1.1)
+    far = outside & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0) & (np.hypot(x / ORTHO / 0.5, y / ORTHO / 0.6) > 1.1)
+    assert far.sum() > 300
+    changed = (np.abs(drawn[far] - bare[far]) > 2 / 255).mean()
+    assert changed <= 0.01, changed  # (14% with the paper light of 1)
