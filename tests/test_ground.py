@@ -28,6 +28,17 @@ def _in_cube_shadow(x, y, z, half=1.0):
     return (far >= np.maximum(near, 0.0))
 
 
+def _clear_of_the_shadow(x, y):
+    """Ground points out of the cube's cast shadow even with the cube grown by 0.3 each way (so
+    off its soft edge and the contact shadow at its foot too)."""
+    return ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0)
+
+
+def _table_tone_reach(x, y):
+    """Where a ground point lies in the open table's tone ellipse (window coordinates): < 1 inside."""
+    return np.hypot(x / ORTHO / 0.5, y / ORTHO / 0.6)
+
+
 def _cube_scene(bpy, light="sun", preset="lightly_shaded"):
     from charcoal.charcoal_addon import api
 
@@ -58,7 +69,7 @@ def test_the_ground_draws_the_cast_and_contact_shadow_and_nothing_else(bpy_modul
     top = (np.abs(x) < 0.97) & (np.abs(y) < 0.97)
     assert np.array_equal(drawn[top], bare[top])  # the figure is not touched
     # Open ground, away from the shadow and the cube's foot: bare paper, like no ground at all.
-    far = outside & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0) & (np.hypot(x, y) > 2.2)
+    far = outside & _clear_of_the_shadow(x, y) & (np.hypot(x, y) > 2.2)
     assert far.sum() > 2000
     assert (np.abs(drawn[far] - bare[far]) <= 2 / 255).mean() >= 0.97
     # The cast shadow (its core, off the cube's foot) is drawn: dark, with strokes in it.
@@ -96,7 +107,7 @@ def test_a_ground_under_the_papers_exact_lookup(bpy_module, tmp_path):
     x, y = _ground_points()
     outside = (np.abs(x) > 1.06) | (np.abs(y) > 1.06)
     core = outside & _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
-    far = outside & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0) & (np.hypot(x, y) > 2.2)
+    far = outside & _clear_of_the_shadow(x, y) & (np.hypot(x, y) > 2.2)
     assert core.sum() > 200 and far.sum() > 2000
     assert (np.abs(drawn[far] - bare[far]) <= 2 / 255).mean() >= 0.97  # open ground: paper
     assert drawn[far].mean() - drawn[core].mean() > 0.15
@@ -304,8 +315,8 @@ def test_the_open_table_is_hatched_in_the_middle_of_the_frame_and_fades_out(bpy_
     assert (0.975, pytest.approx(0.6 * paper_light)) in [(x, y) for x, y in settings.curve]
     toned = render(tmp_path, "toned", scene, samples=2)
     x, y = _ground_points()
-    out = np.hypot(x / ORTHO / 0.5, y / ORTHO / 0.6)  # the tone's ellipse, in window coordinates
-    open_ground = ((np.abs(x) > 1.1) | (np.abs(y) > 1.1)) & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0)
+    out = _table_tone_reach(x, y)
+    open_ground = ((np.abs(x) > 1.1) | (np.abs(y) > 1.1)) & _clear_of_the_shadow(x, y)
     middle = open_ground & (out < 0.6)  # held in the table's band: hatched
     edge = open_ground & (out > 1.1)  # past the fade: bare paper
     assert middle.sum() > 300 and edge.sum() > 300
@@ -333,7 +344,7 @@ def test_a_style_that_draws_up_to_white_leaves_the_far_table_bare(bpy_module, tm
     drawn = render(tmp_path, "ground", scene, samples=2)
     x, y = _ground_points()
     outside = (np.abs(x) > 1.1) | (np.abs(y) > 1.1)
-    far = outside & ~_in_cube_shadow(x - 0.3 * np.sign(x), y - 0.3 * np.sign(y), -1.0) & (np.hypot(x / ORTHO / 0.5, y / ORTHO / 0.6) > 1.1)
+    far = outside & _clear_of_the_shadow(x, y) & (_table_tone_reach(x, y) > 1.1)
     assert far.sum() > 300
     changed = (np.abs(drawn[far] - bare[far]) > 2 / 255).mean()
     assert changed <= 0.01, changed  # (14% with the paper light of 1)
