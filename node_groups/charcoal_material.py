@@ -34,7 +34,9 @@ SUN_NODE = "Sun Direction"
 SUN_ENERGY_NODE = "Light Energies"
 # The overhead soft Sun of a ground's contact shadow, if the file has one (light shadow).
 CONTACT_LIGHT = "Charcoal Contact Light"
-# The key light's direction (towards the light) in the shader's camera space: left, up, in front.
+# The key light's direction (towards the light) in the shader's camera space: left, up, in front
+# (42 degrees from the view). Further round, 53 degrees (more of each form in shadow): 6 for, 5
+# against, 5 undecided in side-by-sides (session 14), so it stayed.
 KEY_LIGHT_VIEW = (-0.45, 0.5, -0.74)
 KEY_NODE = "Key Direction"
 CAMERA_FOCAL_NODE = "Camera Focal"
@@ -55,7 +57,8 @@ AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone"
 CONTOUR_AOV = "charcoal_contour"
 # A ground's open table: its shade held at OPEN_TABLE_SHADE (the ground's curve draws it as the
 # table's tone) within TABLE_TONE_NEAR of an ellipse of TABLE_TONE_ELLIPSE half-sides about the
-# frame's middle (window coordinates), back to 1 over TABLE_TONE_SPAN more.
+# frame's middle (window coordinates), back to 1 over TABLE_TONE_SPAN more. (Held only to 0.3 and
+# back over 0.45: "the table mostly blank, the objects float"; see GROUND_STROKE_ANGLE.)
 OPEN_TABLE_SHADE, TABLE_TONE_ELLIPSE, TABLE_TONE_NEAR, TABLE_TONE_SPAN = 0.97, (0.5, 0.6), 0.45, 0.6
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 

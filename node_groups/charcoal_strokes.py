@@ -127,6 +127,9 @@ def strokes_spec():
     rubbed = g.math("MAXIMUM", g.math("MULTIPLY", marks, 0.8, name="Strokes Under Rub"),
                     g.math("MULTIPLY", rubbed_marks, 0.85, name="Rub Amount"), name="Rubbed")
 
+    # (Pressed to the heaviest charcoal in the deepest shadows, the darks' gaps filled: 9 for, "rich
+    # darks read as charcoal", 9 against, "smooth near-black masses, real charcoal breaks up"; the rub
+    # left out of the lights, so strokes alone draw them: 4 for, 4 against. Session 14.)
     # Pressure: a hand presses lighter in light passages and unevenly along the page. Taken from
     # the mark's own threshold (constant along a stroke), not from the tone (which would lay a
     # smooth CG gradient under the marks): strokes that already show in light tones are light

@@ -39,7 +39,11 @@ SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any 
 # Narrow steps: a soft penumbra over a wide step was drawn as sparse marks (part of what viewers
 # called "an airbrush-style dot spray" at a shadow's end; the rest is the soft lamps' sampling noise).
 GROUND_TONES = ((0.0, 0.05), (0.32, 0.05), (0.35, 0.3), (0.635, 0.3), (0.655, 1.0), (1.0, 1.0))
-GROUND_STROKE_ANGLE = 20.0  # degrees from the picture's horizontal
+# Degrees from the picture's horizontal. Laid on the table, the strokes fan out towards a
+# vanishing point (viewers: "radiate from a point"), yet at 8 degrees, with the table tone drawn
+# only near the figures, the cast shadows read as "soft, blended, airbrush-like blobs" and the
+# figures as floating on a blank table: 20 degrees and the wide table tone won 16 of 16 (session 14).
+GROUND_STROKE_ANGLE = 20.0
 # Longer strokes than the figures' (texels): the table laid with a hand's repeated sweep. At the
 # figures' 18 viewers saw "the same short dashes at the same angle, as if stamped"; at 40 the longer
 # strokes won four side-by-sides of four ("the way a hand repeats a motion", session 12).
