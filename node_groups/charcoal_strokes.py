@@ -127,9 +127,14 @@ def strokes_spec():
     rubbed = g.math("MAXIMUM", g.math("MULTIPLY", marks, 0.8, name="Strokes Under Rub"),
                     g.math("MULTIPLY", rubbed_marks, 0.85, name="Rub Amount"), name="Rubbed")
 
-    # (Pressed to the heaviest charcoal in the deepest shadows, the darks' gaps filled: 9 for, "rich
-    # darks read as charcoal", 9 against, "smooth near-black masses, real charcoal breaks up"; the rub
-    # left out of the lights, so strokes alone draw them: 4 for, 4 against. Session 14.)
+    # (Session 14, side by side. The weight raised to the heaviest charcoal as the tone falls below
+    # 0.5: 16 of 16 chose it, "charcoal's velvety blacks; the other side's darks grey and washed
+    # out, more like pencil". Not kept: in the deepest tones the strokes cover about 92% of the
+    # texture, so the darks become one flat fill before the sheet (a cast shadow's spread 0.038 ->
+    # 0.007, under the 0.03 of test_cast_shadows_with_scene_lights_are_drawn_in_strokes); pressing
+    # the strokes alone, not the fill, changed nothing. It needs more gaps in the deepest tones.
+    # The gaps filled as well: 9 for, 9 against, "smooth near-black masses". The rub left out of
+    # the lights, so strokes alone draw them: 4 for, 4 against.)
     # Pressure: a hand presses lighter in light passages and unevenly along the page. Taken from
     # the mark's own threshold (constant along a stroke), not from the tone (which would lay a
     # smooth CG gradient under the marks): strokes that already show in light tones are light
