@@ -24,11 +24,14 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 8  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
+STROKES_VERSION = 9  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
 # Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes; 6: the rub a soft
 # ramp (no blobs), chalk gathered in the brightest part;
-# 7: chalk hatched along the main strokes; 8: the rub nearly even (its streaks at 0.2, the smudge's at +-0.15)
+# 7: chalk hatched along the main strokes; 8: the rub nearly even (its streaks at 0.2, the smudge's at +-0.15);
+# 9: the deepest shadows pressed towards the heaviest charcoal in streaks (Deep Press)
 UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
+PRESS_BELOW = 0.5  # the tone under which the hand presses harder (fully at 0, by `Deep Press`)
+PRESS_FROM = 0.35  # the rubbed field's value from which a streak is pressed (fully 0.25 above)
 # How far the rubbed field's streaks spread the rubbed tone about its mean, and the smudge's
 # darkening about its own (+- this): at 1.5 and 0.7 the rub was light grey with dark soft dabs,
 # which every viewer of a smudged flat box called "marble" (sessions 9-11); nearly even, the rub
@@ -75,6 +78,8 @@ def strokes_spec():
     hatching = g.input("Hatching", **socket_options(MATERIAL, "Hatching"), description="Cross-hatching in the darks")
     underlayer = g.input("Underlayer", **socket_options(MATERIAL, "Underlayer"),
                          description="Darkness of the tone laid under the strokes at the darkest")
+    deep_press = g.input("Deep Press", **socket_options(MATERIAL, "Deep Press"),
+                         description="How hard the deepest shadows are pressed towards the heaviest charcoal")
     smudge_depth = g.input("Smudge Depth", **socket_options(MATERIAL, "Smudge Depth"),
                            description="How far smudging darkens by the enhanced shade")
 
@@ -127,14 +132,7 @@ def strokes_spec():
     rubbed = g.math("MAXIMUM", g.math("MULTIPLY", marks, 0.8, name="Strokes Under Rub"),
                     g.math("MULTIPLY", rubbed_marks, 0.85, name="Rub Amount"), name="Rubbed")
 
-    # (Session 14, side by side. The weight raised to the heaviest charcoal as the tone falls below
-    # 0.5: 16 of 16 chose it, "charcoal's velvety blacks; the other side's darks grey and washed
-    # out, more like pencil". Not kept: in the deepest tones the strokes cover about 92% of the
-    # texture, so the darks become one flat fill before the sheet (a cast shadow's spread 0.038 ->
-    # 0.007, under the 0.03 of test_cast_shadows_with_scene_lights_are_drawn_in_strokes); pressing
-    # the strokes alone, not the fill, changed nothing. It needs more gaps in the deepest tones.
-    # The gaps filled as well: 9 for, 9 against, "smooth near-black masses". The rub left out of
-    # the lights, so strokes alone draw them: 4 for, 4 against.)
+    # (The rub left out of the lights, so strokes alone draw them: 4 for, 4 against, session 14.)
     # Pressure: a hand presses lighter in light passages and unevenly along the page. Taken from
     # the mark's own threshold (constant along a stroke), not from the tone (which would lay a
     # smooth CG gradient under the marks): strokes that already show in light tones are light
@@ -142,8 +140,23 @@ def strokes_spec():
     tone_pressure = g.math("MULTIPLY_ADD", g.math("POWER", main, 3.0, name="Light Marks"), -0.45, 1.0,
                            name="Tone Pressure")
     patch_pressure = g.math("MULTIPLY_ADD", fields["Blue"], 0.12, 0.88, name="Patch Pressure")
-    weight = g.math("MULTIPLY", g.math("MULTIPLY", tone_pressure, patch_pressure, name="Pressure"),
-                    g.math("SUBTRACT", 1.0, darkest, name="Heaviest"), name="Charcoal Weight")
+    heaviest = g.math("SUBTRACT", 1.0, darkest, name="Heaviest")
+    weight = g.math("MULTIPLY", g.math("MULTIPLY", tone_pressure, patch_pressure, name="Pressure"), heaviest,
+                    name="Charcoal Weight")
+    # Pressed hard in the deepest shadows (tone under PRESS_BELOW), along streaks of the rubbed
+    # field: there the marks go to the heaviest charcoal, between the streaks they keep their own
+    # pressure, so the darks are rich and still broken. Side by side with the unpressed darks this
+    # was chosen 11 to 0 (5 undecided), pressed everywhere 16 of 16 ("charcoal's velvety blacks; the
+    # other side's darks grey and washed out, more like pencil"; session 14). But pressed everywhere
+    # the strokes (about 92% of the texture in the deepest tones) became one flat fill before the
+    # sheet: a cast shadow's spread fell from 0.038 to 0.007. Pressing the gaps to black as well
+    # split viewers 9 to 9 ("smooth near-black masses, real charcoal breaks up").
+    streak = _unit(g, "MULTIPLY_ADD", rubbed_field, 4.0, -4.0 * PRESS_FROM, name="Pressed Streaks")
+    deepest = _unit(g, "MULTIPLY_ADD", tone, -1.0 / PRESS_BELOW, 1.0, name="Deep Shadow Press")
+    pressed = g.math("MULTIPLY", g.math("MULTIPLY", deepest, streak, name="Pressed Here"), deep_press,
+                     name="Pressed Share")
+    weight = g.math("MULTIPLY_ADD", g.math("SUBTRACT", heaviest, weight, name="Pressure Left"), pressed, weight,
+                    name="Pressed Weight")
     strokes = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", marks, weight, name="Stroke Darkness"), name="Strokes Value")
     rubbed_value = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", rubbed, weight, name="Rubbed Darkness"),
                           name="Rubbed Value")

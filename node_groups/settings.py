@@ -169,8 +169,10 @@ PRESETS = {
     # Finer marks (2 texels, the others' 3): at 3 its darks were "chunky, angular, cut-out-looking
     # pieces", "a digital charcoal filter"; at 2 "fine, hair-like hatching that fades out", "charcoal
     # or pencil sketch" (it won 3 of 3 decided side-by-sides, 5 undecided; session 13).
+    # No deep press here nor in chalk: the side-by-sides that chose it (session 14) showed the other
+    # three styles.
     "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.55, hatching=0.0, darkest=0.2, stroke_density=2.2,
-                                     smudge=0.0, underlayer=0.0, size_variety=0.5, mark_width=2.0),
+                                     smudge=0.0, underlayer=0.0, size_variety=0.5, mark_width=2.0, deep_press=0.0),
     # More paper left bare (0.6; at 0.7 "the box's face covered in an even, blotchy speckle": it won
     # a side-by-side from either side, session 7).
     "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.6, hatching=0.4, smudge=0.25),  # missile, pig
@@ -185,7 +187,8 @@ PRESETS = {
     # the toned paper itself (its sheet: STYLE_PAPER).
     # Its lights' edge made ragged by the tone jitter (a hard iso-line of the shade read as
     # "a render's highlight cut out at a threshold").
-    "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12, tone_jitter=0.15),
+    "chalk": CharcoalSettings(gamma=1.5, paper_light=0.6, hatching=0.4, smudge=0.2, darkest=0.12, tone_jitter=0.15,
+                              deep_press=0.0),
     # Toon as a value study: three flat tones whose edges are ragged strokes, not cel-shading
     # thresholds (viewers' word for two levels with hard edges). Crisp marks on the tooth, the
     # lowest step drawn at its own tone: with soft-edged marks (softness 0.15), a smoother tooth

@@ -177,6 +177,9 @@ MATERIAL = (
     Setting("darkest", "float", 0.13, hard=(0.0, 0.9), animates=True, node=STROKES_NODE, socket="Darkest",
             flag="--darkest", help="strokes: tone of the heaviest charcoal (matte, never black)",
             section="Strokes", label="Darkest"),
+    Setting("deep_press", "float", 1.0, hard=(0.0, 1.0), animates=True, node=STROKES_NODE, socket="Deep Press",
+            flag="--deep-press", help="strokes: how hard the deepest shadows are pressed, in streaks, towards the "
+            "heaviest charcoal (0: every stroke keeps its own pressure)", section="Strokes", label="Deep Press"),
     Setting("direction_variety", "float", 70.0, hard=(0.0, 180.0), unit="degrees", animates=True, node=VARIETY_NODE,
             socket="Value_001", expression=DEGREES, flag="--direction-variety",
             help="strokes: how far the hatching direction turns from one object to the next", section="Strokes",

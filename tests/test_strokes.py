@@ -76,6 +76,31 @@ def test_smudged_darks_are_matte_not_black(lit_sphere, tmp_path):
     assert final[mask].min() < 0.5  # still dark charcoal there
 
 
+def test_the_deepest_shadows_are_pressed_in_streaks(lit_sphere, tmp_path):
+    """Deep press: in the deepest shadows the hand presses towards the heaviest charcoal
+    (viewers took the unpressed darks for "grey and washed out, more like pencil"), along streaks,
+    so the darks stay broken rather than one flat fill; lighter tones are left as they were."""
+    from charcoal.charcoal_addon import api
+
+    scene, obj, sun = lit_sphere
+    mat = api.apply([obj], preset="smudged", light="sun", sun=sun.name, deep_press=0.0)
+    api.configure(mat, stage="enhanced")
+    tone = render(tmp_path, "enhanced", scene) / api.settings_of(mat).paper_light
+    api.configure(mat, stage="final")
+    free = render(tmp_path, "free", scene, samples=2)
+    api.configure(mat, deep_press=1.0)
+    pressed = render(tmp_path, "pressed", scene, samples=2)
+    inside = _inside_disc(free.shape, shrink=0.9)
+    deepest, light = inside & (tone < 0.15), inside & (tone > 0.6)
+    assert deepest.sum() > 200 and light.sum() > 200
+    # (0.30 -> 0.19 here.)
+    assert pressed[deepest].mean() <= free[deepest].mean() - 0.06, (free[deepest].mean(), pressed[deepest].mean())
+    assert np.percentile(pressed[deepest], 1) >= 0.08  # the heaviest charcoal, never black
+    # Pressed streaks and lighter ones, not a flat fill: 0.031 here, 0.007 pressed everywhere.
+    assert pressed[deepest].std() >= 0.02, pressed[deepest].std()
+    assert np.abs(pressed[light] - free[light]).max() <= 2 / 255
+
+
 def _spearman(a: np.ndarray, b: np.ndarray) -> float:
     """Spearman's rank correlation, tied values sharing their mean rank (bare paper is a tie)."""
     def ranks(x):
