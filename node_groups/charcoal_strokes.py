@@ -146,11 +146,11 @@ def strokes_spec():
     # Pressed hard in the deepest shadows (tone under PRESS_BELOW), along streaks of the rubbed
     # field: there the marks go to the heaviest charcoal, between the streaks they keep their own
     # pressure, so the darks are rich and still broken. Side by side with the unpressed darks this
-    # was chosen 11 to 0 (5 undecided), pressed everywhere 16 of 16 ("charcoal's velvety blacks; the
-    # other side's darks grey and washed out, more like pencil"; session 14). But pressed everywhere
-    # the strokes (about 92% of the texture in the deepest tones) became one flat fill before the
-    # sheet: a cast shadow's spread fell from 0.038 to 0.007. Pressing the gaps to black as well
-    # split viewers 9 to 9 ("smooth near-black masses, real charcoal breaks up").
+    # was chosen 11 to 0 (5 undecided), pressed everywhere 16 of 16 ("charcoal is known for velvety
+    # blacks", the other side's darks "grey and washed out, more like pencil"; session 14). But
+    # pressed everywhere the strokes (about 92% of the texture in the deepest tones) became one flat
+    # fill before the sheet: a cast shadow's spread fell from 0.038 to 0.007. The gaps pressed as well
+    # split viewers 9 to 9 ("smooth near-black masses"; "heavy passages usually break up").
     streak = _unit(g, "MULTIPLY_ADD", rubbed_field, 4.0, -4.0 * PRESS_FROM, name="Pressed Streaks")
     deepest = _unit(g, "MULTIPLY_ADD", tone, -1.0 / PRESS_BELOW, 1.0, name="Deep Shadow Press")
     pressed = g.math("MULTIPLY", g.math("MULTIPLY", deepest, streak, name="Pressed Here"), deep_press,
