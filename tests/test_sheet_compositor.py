@@ -33,7 +33,9 @@ def tooth_on_frame(settings, width, height):
 def test_charcoal_is_caught_by_the_tooth_in_the_mid_tones(bpy_module, tmp_path):
     from charcoal.charcoal_addon import api
 
-    scene, _ = _lit_sphere(bpy_module)
+    scene, sphere = _lit_sphere(bpy_module)
+    # The tooth on the mid tones: without the deep press, which takes the core shadow below 0.3.
+    api.configure(sphere.active_material, deep_press=0.0)
     plain = render(tmp_path, "plain", scene)
     settings = api.add_paper(scene)
     papered = render(tmp_path, "papered", scene)
