@@ -293,7 +293,7 @@ def remove_paper(scene=None) -> bool:
 
 
 def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_line=charcoal_ground.TABLE_LINE,
-               table_tone=charcoal_ground.TABLE_TONE, **changes):
+               table_tone=charcoal_ground.TABLE_TONE, wall=charcoal_ground.WALL, **changes):
     """A ground under the figures that shows only their cast and contact shadows, drawn with
     their material's strokes (nothing else of it is drawn); returns its material.
 
@@ -302,6 +302,8 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_li
     the contact shadow, 0 (none) to 1 (as dark as the cast shadow; half the light stays in each);
     table_line: how dark the table's back edge is drawn behind the figures, 0 (none) to 1;
     table_tone: how much the open table in the middle of the frame is hatched, 0 (bare paper) to 1;
+    wall: how dark the wall behind the table's back edge is hatched, 0 (bare paper) to 1 (none
+    when the camera looks straight down: no back edge);
     changes: material settings for the ground (any style setting). Adding again moves it under
     the figures as they stand now."""
     scene = _scene(scene)
@@ -318,7 +320,7 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_li
         base = base.updated(**changes)
     except (TypeError, ValueError) as error:
         raise CharcoalError(str(error).splitlines()[0]) from None
-    for name, value in (("contact", contact), ("table_line", table_line), ("table_tone", table_tone)):
+    for name, value in (("contact", contact), ("table_line", table_line), ("table_tone", table_tone), ("wall", wall)):
         if isinstance(value, bool) or not isinstance(value, (int, float)) or not 0.0 <= value <= 1.0:
             raise CharcoalError(f"{name} must be a number in [0, 1], got {value!r}")
     if base.light == "shadow":
@@ -328,7 +330,8 @@ def add_ground(objects=None, *, scene=None, material=None, contact=1.0, table_li
     charcoal_material.check(base)
     charcoal_ground.check(scene, figures, base)
     existing = _material_named(charcoal_ground.GROUND_NAME)  # a linked one or the user's own is refused here, first
-    ground, settings = charcoal_ground.add(scene, figures, base, float(contact), float(table_line), float(table_tone))
+    ground, settings = charcoal_ground.add(scene, figures, base, float(contact), float(table_line), float(table_tone),
+                                           float(wall))
     try:
         # The ground's own grain plane (strokes in the picture plane), as apply() lays a figure's.
         settings = _resolve_grain_space(settings, [ground], {}, scene)

@@ -23,7 +23,7 @@ from .graph import Graph
 from .settings import CharcoalSettings
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, WALL_NODE, WALL_TONE_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -60,6 +60,10 @@ CONTOUR_AOV = "charcoal_contour"
 # frame's middle (window coordinates), back to 1 over TABLE_TONE_SPAN more. (Held only to 0.3 and
 # back over 0.45: "the table mostly blank, the objects float"; see GROUND_STROKE_ANGLE.)
 OPEN_TABLE_SHADE, TABLE_TONE_ELLIPSE, TABLE_TONE_NEAR, TABLE_TONE_SPAN = 0.97, (0.5, 0.6), 0.45, 0.6
+# A ground's wall, past the table's back edge: hatched at its darkest within WALL_NEAR of an
+# ellipse of WALL_ELLIPSE half-sides about (0.5, WALL_CENTRE) of the frame (window coordinates),
+# its reach ragged by the jitter's strokes (up to WALL_RAG more), back to paper over WALL_SPAN.
+WALL_CENTRE, WALL_ELLIPSE, WALL_NEAR, WALL_SPAN, WALL_RAG = 0.6, (0.8, 0.5), 0.45, 0.6, 0.4
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -191,12 +195,16 @@ def _table_weight(g: Graph):
     return g.math("MULTIPLY", 1.0, 0.0, name=TABLE_NODE, label="Table line weight")
 
 
-def _off_the_table(g: Graph, shade, bowed, weight):
+def _past_the_table(g: Graph, bowed):
+    """0 on the table, 1 past its back edge: from a half-width behind the line's (unwavered)
+    middle, fully a half-width further on."""
+    return g.clamp(g.math("SUBTRACT", bowed, 1.0, name="Past The Table"), name="Beyond The Table")
+
+
+def _off_the_table(g: Graph, shade, beyond, weight):
     """The shade lifted to open paper past the table's back edge, where there is one: beyond it
     there is no table for a shadow to fall on (viewers: a cast shadow "pokes up above the table
-    line, which makes no physical sense"). Open from a half-width behind the line's (unwavered)
-    middle, fully a half-width further on: the shadow ends under the line."""
-    beyond = g.clamp(g.math("SUBTRACT", bowed, 1.0, name="Past The Table"), name="Beyond The Table")
+    line, which makes no physical sense"). The shadow ends under the line."""
     on = g.math("GREATER_THAN", weight, 0.0, name="Table Line On")
     return g.math("MAXIMUM", shade, g.math("MULTIPLY", beyond, on, name="Open Past The Table"), name="Shade On The Table")
 
@@ -221,6 +229,29 @@ def _open_table(g: Graph, shade):
                           name="Table Tone Fades"), name="Table Tone Faded")
     held = g.math("MULTIPLY_ADD", fade, 1.0 - OPEN_TABLE_SHADE, OPEN_TABLE_SHADE, name="Open Table Shade")
     return g.math("MINIMUM", shade, held, name="Shade With Open Table")
+
+
+def _wall(g: Graph, enhanced, beyond, wobble):
+    """The enhanced shade with the wall past the table's back edge hatched in: at its darkest
+    (`Wall Tone`, from `wall`) in the middle of the frame, back to paper towards the frame's
+    edges over a reach made ragged by the jitter's strokes, so the marks thin out as a hand's
+    do; the nested strokes draw it with the figures' own marks. Nothing where `wall` is 0.
+    Viewers shown the same drawings with the wall bare and hatched chose the hatched wall 16
+    times of 16, in every style ("the background worked in by hand, the pale gourd set off
+    against it, a typical charcoal still-life approach"; session 15)."""
+    weight = g.math("MULTIPLY", 1.0, 0.0, name=WALL_NODE, label="Wall weight")
+    darkest = g.math("MULTIPLY", 1.0, 1.0, name=WALL_TONE_NODE, label="Wall's darkest (enhanced shade)")
+    frame = g.add("ShaderNodeSeparateXYZ", "Wall Frame", Vector=g.add("ShaderNodeTexCoord", "Wall Coordinate")["Window"])
+    across = g.math("DIVIDE", g.math("SUBTRACT", frame["X"], 0.5, name="Wall Frame X"), WALL_ELLIPSE[0], name="Wall Across")
+    up = g.math("DIVIDE", g.math("SUBTRACT", frame["Y"], WALL_CENTRE, name="Wall Frame Y"), WALL_ELLIPSE[1], name="Wall Up")
+    out = g.math("SQRT", g.math("MULTIPLY_ADD", across, across, g.math("MULTIPLY", up, up, name="Wall Up Squared"),
+                                name="Wall Out Squared"), name="Wall Out")
+    ragged = g.math("MULTIPLY_ADD", wobble, WALL_RAG, out, name="Wall Reach Ragged")
+    fade = g.clamp(g.math("MULTIPLY_ADD", ragged, 1.0 / WALL_SPAN, -WALL_NEAR / WALL_SPAN, name="Wall Fades"),
+                   name="Wall Faded")
+    wall = g.math("MULTIPLY_ADD", fade, g.math("SUBTRACT", 1.0, darkest, name="Wall To Paper"), darkest, name="Wall Shade")
+    where = g.math("MULTIPLY", beyond, g.math("GREATER_THAN", weight, 0.0, name="Wall On"), name="On The Wall")
+    return g.mix(where, enhanced, wall, name="Table Or Wall")
 
 
 def _table_line(g: Graph, table, weight, wobble):
@@ -397,11 +428,15 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     table = table_weight = None
     if light == "shadow" and mode == "strokes":
         table, table_weight = _table_place(g, geometry), _table_weight(g)
-        shade = _off_the_table(g, _open_table(g, shade), table[0], table_weight)
+        beyond = _past_the_table(g, table[0])
+        shade = _off_the_table(g, _open_table(g, shade), beyond, table_weight)
     if mode == "strokes":
         shade, wobble = _jittered(g, shade, position)
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
-    lookup = {"Shade": shade, "Curve Shade": curve["Value"], "Grain Position": position}
+    enhanced = curve["Value"]
+    if table is not None:
+        enhanced = _wall(g, enhanced, beyond, wobble)
+    lookup = {"Shade": shade, "Curve Shade": enhanced, "Grain Position": position}
     if mode == "strokes":
         lookup["Grain Position"], form = _turned_per_object(g, position, _form_normal(g, space, normal, object_scale))
         if form is not None:  # UV grain has no plane to turn in

@@ -16,12 +16,15 @@ from dataclasses import asdict, fields, replace
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, WALL_NODE, WALL_TONE_NODE
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
 TEXTURE_SIZE = 512
 STROKE_OVERSAMPLE = 2  # stroke texture texels per texel of the settings (1024 texels across)
+# How far below the paper light a ground's wall is hatched at `wall` 1 (its darkest tone, in the
+# middle of the frame): 0.5 of the paper light; the ground's default 0.8 hatches it to 0.6.
+WALL_DEPTH = 0.5
 
 
 @table_fields(MATERIAL)
@@ -125,8 +128,11 @@ class CharcoalSettings:
         values = {(row.node, row.socket): row.socket_value(getattr(self, row.name))
                   for row in MATERIAL if row.socket
                   and (row.node not in (STROKES_NODE, VARIETY_NODE, JITTER_NODE, SIZE_VARIETY_NODE) or self.grain_mode == "strokes")
-                  and (row.node != TABLE_NODE or self._draws_table_line)}
+                  and (row.node not in (TABLE_NODE, WALL_NODE) or self._draws_table_line)}
         if self._draws_table_line:
+            # The wall's darkest tone, as an enhanced shade: `wall` of WALL_DEPTH below the paper
+            # light (the ground's curve holds the paper light in its points the same way).
+            values[(WALL_TONE_NODE, "Value_001")] = self.paper_light * (1.0 - WALL_DEPTH * self.wall)
             a, b, c = self.table_edge
             values[(TABLE_EDGE_NODE, "Vector_001")] = (a, b, -c)
             runs_off_right, lifted_at = table_line_ends(self.table_edge)

@@ -37,6 +37,8 @@ FORM_PLANE_NODE = "Form Plane"  # the shading normal carried into the object gra
 TABLE_NODE = "Table Line Weight"  # a ground's: the table's back edge
 TABLE_EDGE_NODE = "Table Edge"
 TABLE_ENDS_NODE = "Table Line Ends"  # which side the line runs off, where it is lifted (from the edge)
+WALL_NODE = "Wall Weight"  # a ground's: the wall behind the table's back edge
+WALL_TONE_NODE = "Wall Tone"  # its darkest tone as an enhanced shade (from `wall` and the paper light)
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians
@@ -253,6 +255,9 @@ MATERIAL = (
             section="Smudge and Light", label="Light"),
     Setting("table_line", "float", 0.0, hard=(0.0, 1.0), animates=True, node=TABLE_NODE, socket="Value_001",
             help="light shadow (a ground): how dark the table's back edge is drawn behind the figures (0: none)"),
+    Setting("wall", "float", 0.0, hard=(0.0, 1.0), node=WALL_NODE, socket="Value_001",
+            help="light shadow (a ground): how dark the wall behind the table's back edge is hatched, in the middle "
+            "of the frame, fading out towards its edges (0: bare paper; needs a table edge)"),
     Setting("table_edge", "vector3", (0.0, 1.0, 0.0), hard=(-1e9, 1e9), unit="1/half-width",
             help="light shadow: the table's back edge, the world line a x + b y = c as (a, b, c), scaled so "
             "that a x + b y - c is 1 half a line's width away (set by the ground from the camera)"),

@@ -238,9 +238,10 @@ def test_no_shadow_is_drawn_past_the_table_line(bpy_module, tmp_path):
     sun.data.angle = 0.0
     bpy_module.context.view_layer.update()
     api.apply([sphere], preset="lightly_shaded", light="sun", sun=sun.name)
-    api.add_ground(scene=scene, table_line=0.0)
+    # The wall left bare: past the edge it would be hatched (its own test below).
+    api.add_ground(scene=scene, table_line=0.0, wall=0.0)
     open_ground = render(tmp_path, "open", scene, samples=2)
-    material = api.add_ground(scene=scene, table_line=1.0)
+    material = api.add_ground(scene=scene, table_line=1.0, wall=0.0)
     on_table = render(tmp_path, "table", scene, samples=2)
     a, b, c = api.settings_of(material).table_edge
     row = round((1.0 - world_to_camera_view(scene, camera, Vector((0.0, c / b, -1.0))).y) * 128)
@@ -301,6 +302,58 @@ def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     camera.location, camera.rotation_euler = (0.0, 0.0, 10.0), (0.0, 0.0, 0.0)
     bpy_module.context.view_layer.update()
     assert api.settings_of(api.add_ground(scene=scene, table_line=1.0)).table_line == 0.0  # from above: none
+
+
+def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path):
+    """Seen from the side, the ground hatches the wall past the table's back edge: strokes with
+    paper between them in the middle of the frame, thinning out towards the frame's top corners;
+    the table in front of the edge is untouched; none at wall 0, and none from above."""
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine.ground import WALL
+
+    size = 160
+    scene, sphere = sphere_scene(size, segments=32, rings=16)
+    camera = scene.camera
+    camera.data.type = "PERSP"
+    camera.location = (0.0, -9.0, 2.5)
+    camera.rotation_euler = (1.32, 0.0, 0.0)  # looking along +y, a little down
+    bpy_module.context.view_layer.update()
+    api.apply([sphere], preset="lightly_shaded")
+    api.add_ground(scene=scene, wall=0.0)
+    bare = render(tmp_path, "bare", scene, samples=2)
+    material = api.add_ground(scene=scene)
+    settings = api.settings_of(material)
+    assert settings.wall == WALL
+    hatched = render(tmp_path, "wall", scene, samples=2)
+    a, b, c = settings.table_edge
+    at = world_to_camera_view(scene, camera, Vector((0.0, c / b, -1.0)))
+    row = round((1.0 - at.y) * size)
+    centre = world_to_camera_view(scene, camera, Vector((0.0, 0.0, 0.0)))
+    top = round((1.0 - world_to_camera_view(scene, camera, Vector((0.0, 0.0, 1.0))).y) * size)
+    rows, columns = np.mgrid[0:size, 0:size]
+    clear = np.abs(columns + 0.5 - centre.x * size) > 0.3 * size  # left and right of the sphere
+    wall = (rows < row - 13) & (rows > row - 45) & clear & (np.abs(columns - size / 2) < 0.42 * size)
+    corners = (rows < 12) & (np.abs(columns - size / 2) > 0.4 * size)
+    assert 40 < row < 120 and top < row and wall.sum() > 400 and corners.sum() > 200
+    marked = hatched < bare - 0.1
+    assert (bare[wall] > 0.97).mean() > 0.99  # bare paper there without the wall
+    # Strokes with paper between them, not a grey fill (0.17 of it marked here, darker by 0.07 on
+    # average); none in the top corners.
+    assert 0.08 < marked[wall].mean() < 0.9, marked[wall].mean()
+    assert bare[wall].mean() - hatched[wall].mean() > 0.035
+    assert marked[corners].mean() < 0.5 * marked[wall].mean()  # thinning out towards the corners
+    # In front of the table's edge nothing changes: the table, its shadows and the sphere.
+    front = rows > row + 14
+    assert np.abs(hatched[front] - bare[front]).max() <= 2 / 255
+    camera.location, camera.rotation_euler = (0.0, 0.0, 10.0), (0.0, 0.0, 0.0)
+    bpy_module.context.view_layer.update()
+    assert api.settings_of(api.add_ground(scene=scene)).wall == 0.0  # from above: no back edge, no wall
+    for value in (1.5, -0.1, float("nan"), True, "dark"):
+        with pytest.raises(api.CharcoalError, match="wall"):
+            api.add_ground(scene=scene, wall=value)
 
 
 def test_the_open_table_is_hatched_in_the_middle_of_the_frame_and_fades_out(bpy_module, tmp_path):

@@ -52,7 +52,7 @@ def test_group_sockets_take_range_and_default_from_the_driving_row():
     assert {r.name for r in animated()} <= {r.name for r in driving}
     # These drive Math nodes of the material itself (no group input to check).
     assert [r.name for r in driving if r.node not in groups] == [
-        "direction_variety", "size_variety", "tone_jitter", "reflected_light", "table_line"]
+        "direction_variety", "size_variety", "tone_jitter", "reflected_light", "table_line", "wall"]
     driving = [r for r in driving if r.node in groups]
     for row in driving:
         socket = groups[row.node][row.socket]

@@ -170,6 +170,9 @@ def add_render_options(parser) -> None:
     parser.add_argument("--ground", action=argparse.BooleanOptionalAction, default=None,
                         help="a ground that shows only the figures' cast and contact shadows, drawn in charcoal "
                         "(default: on for a mesh or the built-in scene, off for a .blend)")
+    parser.add_argument("--wall", type=_float, metavar="DARKNESS",
+                        help="with the ground: how dark the wall behind the table is hatched, 0 (bare paper) to 1 "
+                        "(default 0.8)")
     parser.add_argument("--no-weld", dest="weld", action="store_false",
                         help="keep split vertices of imported meshes (welding smooths normals across seams)")
 

@@ -76,6 +76,7 @@ class RenderJob:
     collection: str | None = None
     current_file: bool = False
     ground: bool | None = None  # None: on for a mesh or the built-in scene, off for a .blend
+    wall: float | None = None  # the ground's wall (None: the ground's default)
 
     def __post_init__(self):
         if self.light is not None:
@@ -103,6 +104,11 @@ class RenderJob:
             raise CharcoalError(f"samples must be in [1, 4096], got {self.samples}")
         if self.turntable is not None and not 2 <= self.turntable <= 3600:
             raise CharcoalError(f"turntable must be 2 to 3600 frames, got {self.turntable}")
+        if self.wall is not None and not 0.0 <= self.wall <= 1.0:  # (NaN fails too)
+            raise CharcoalError(f"wall must be a number in [0, 1], got {self.wall}")
+        ground_off = self.ground is False or (self.ground is None and (self.blend is not None or self.current_file))
+        if self.wall is not None and ground_off:
+            raise CharcoalError("--wall is the ground's wall: add --ground")
         if self.turntable is not None and self.frames is not None:
             raise CharcoalError("give --frames or --turntable, not both")
 
@@ -127,7 +133,7 @@ class RenderJob:
                    samples=args.samples, ortho=args.ortho, weld=args.weld, paper=paper,
                    frames=parse_frames(args.frames) if args.frames else None, turntable=args.turntable,
                    blend=args.blend, collection=args.collection, current_file=args.current_file,
-                   ground=args.ground)
+                   ground=args.ground, wall=args.wall)
 
 
 def _scene_and_objects(job: RenderJob):
@@ -206,7 +212,7 @@ def run_render_job(job: RenderJob) -> Path:
         add_turntable(scene, objects, job.turntable)
     api.apply(objects, settings, scene=scene)
     if job.ground if job.ground is not None else built:
-        api.add_ground(objects, scene=scene)
+        api.add_ground(objects, scene=scene, **({} if job.wall is None else {"wall": job.wall}))
     if job.paper_settings is not None:
         api.add_paper(scene, **job.paper_settings.to_dict())
     api.check_output(job.output)  # still writable now the scene is built

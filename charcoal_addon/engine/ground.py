@@ -59,6 +59,9 @@ TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 TABLE_LINE = 0.85  # its darkness by default
 TABLE_TONE = 0.5  # the open table in the middle of the frame, hatched to tone 0.8 by default
 TABLE_TONE_DEPTH = 0.4  # the table's tone at table_tone 1: 0.6 (as a share of the paper light)
+# The wall behind the table's back edge, hatched to 1 - 0.8 x WALL_DEPTH (settings.py) of the paper
+# light by default: a bare wall lost 16 side-by-sides of 16 to this one (session 15).
+WALL = 0.8
 
 
 def ground_tones(table_tone: float, paper_light: float) -> tuple:
@@ -228,10 +231,13 @@ def table_edge(scene, objects, z: float):
     return (away.x / half_width, away.y / half_width, back / half_width)
 
 
-def add(scene, objects, settings, contact: float, table_line: float = 0.0, table_tone: float = 0.0):
+def add(scene, objects, settings, contact: float, table_line: float = 0.0, table_tone: float = 0.0,
+        wall: float = 0.0):
     """The ground under `objects`; returns (ground object, the settings for its material).
     table_line: how dark the table's back edge is drawn (0: none); table_tone: how much the open
-    table in the middle of the frame is hatched (0: bare paper)."""
+    table in the middle of the frame is hatched (0: bare paper); wall: how dark the wall past the
+    table's back edge is hatched (0: bare paper; none where the table has no back edge in the
+    picture, as from above)."""
     check(scene, objects, settings)
     centre, radius, low = figures_bounds(objects)
     sun = shadow_light(scene, settings)
@@ -252,11 +258,11 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0, table
                                 paper_light=paper_light, tone_jitter=GROUND_JITTER,
                                 hatching=0.0, underlayer=0.0, direction_variety=0.0, follow_form=0.0,
                                 stroke_angle=GROUND_STROKE_ANGLE, mark_length=GROUND_MARK_LENGTH)
-    edge = table_edge(scene, objects, low) if table_line > 0 else None
+    edge = table_edge(scene, objects, low) if table_line > 0 or wall > 0 else None
     if edge is not None:
-        settings = settings.updated(table_line=table_line, table_edge=edge)
+        settings = settings.updated(table_line=table_line, table_edge=edge, wall=wall)
     else:
-        settings = settings.updated(table_line=0.0)
+        settings = settings.updated(table_line=0.0, wall=0.0)
     return ground, settings.updated(light="shadow", sun=sun.name, simplify="off")
 
 

@@ -9,7 +9,7 @@ import bpy
 
 from ...node_groups import PRESETS
 from .. import api
-from ..engine.ground import TABLE_LINE
+from ..engine.ground import TABLE_LINE, WALL
 from . import styles
 
 PRESET_ITEMS = [("NONE", "Current Settings", "Keep the active material's settings (or the defaults)")] + [
@@ -250,8 +250,12 @@ class CHARCOAL_OT_ground(_SceneAddOrRemove, bpy.types.Operator):
                                         description="Darkness of the table's back edge drawn behind the figures "
                                         "(0: none; none when the camera looks straight down)")
 
+    wall: bpy.props.FloatProperty(name="Wall", default=WALL, min=0.0, max=1.0,
+                                  description="Darkness of the wall hatched behind the table's back edge "
+                                  "(0: bare paper; none when the camera looks straight down)")
+
     def add(self, context):
-        api.add_ground(scene=context.scene, contact=self.contact, table_line=self.table_line)
+        api.add_ground(scene=context.scene, contact=self.contact, table_line=self.table_line, wall=self.wall)
         return "Ground under the figures: their shadows are drawn on it"
 
     def remove(self, context):
