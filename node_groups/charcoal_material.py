@@ -23,7 +23,7 @@ from .graph import Graph
 from .settings import CharcoalSettings
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, JITTER_NODE, MAPPING_NODE, VARIETY_NODE, REFLECTED_NODE, SMUDGE_NODE, STROKES_NODE, ZOOM_NODE
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, WALL_NODE, WALL_TONE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, WALL_NODE, WALL_PLACE_NODE, WALL_TONE_NODE
 from .spec import GraphSpec, Ref
 
 # Node names the add-on looks up (drivers, the panel's curve widget, the image swap).
@@ -61,9 +61,10 @@ CONTOUR_AOV = "charcoal_contour"
 # back over 0.45: "the table mostly blank, the objects float"; see GROUND_STROKE_ANGLE.)
 OPEN_TABLE_SHADE, TABLE_TONE_ELLIPSE, TABLE_TONE_NEAR, TABLE_TONE_SPAN = 0.97, (0.5, 0.6), 0.45, 0.6
 # A ground's wall, past the table's back edge: hatched at its darkest within WALL_NEAR of an
-# ellipse of WALL_ELLIPSE half-sides about (0.5, WALL_CENTRE) of the frame (window coordinates),
-# its reach ragged by the jitter's strokes (up to WALL_RAG more), back to paper over WALL_SPAN.
-WALL_CENTRE, WALL_ELLIPSE, WALL_NEAR, WALL_SPAN, WALL_RAG = 0.6, (0.8, 0.5), 0.45, 0.6, 0.4
+# ellipse of WALL_ELLIPSE half-sides (times the scene's size, about the scene's centre, near
+# (0.5, 0.6) of the frame: settings.wall_place), its reach ragged by the jitter's strokes (up to
+# WALL_RAG more), back to paper over WALL_SPAN.
+WALL_ELLIPSE, WALL_NEAR, WALL_SPAN, WALL_RAG = (0.8, 0.5), 0.45, 0.6, 0.4
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -241,11 +242,16 @@ def _wall(g: Graph, enhanced, beyond, wobble):
     against it, a typical charcoal still-life approach"; session 15)."""
     weight = g.math("MULTIPLY", 1.0, 0.0, name=WALL_NODE, label="Wall weight")
     darkest = g.math("MULTIPLY", 1.0, 1.0, name=WALL_TONE_NODE, label="Wall's darkest (enhanced shade)")
+    place = g.add("ShaderNodeSeparateXYZ", "Wall Place Parts", Vector=g.add(
+        "ShaderNodeCombineXYZ", WALL_PLACE_NODE, label="Centre across, up; size (from the table edge)",
+        X=0.5, Y=0.6, Z=1.0)["Vector"])
     frame = g.add("ShaderNodeSeparateXYZ", "Wall Frame", Vector=g.add("ShaderNodeTexCoord", "Wall Coordinate")["Window"])
-    across = g.math("DIVIDE", g.math("SUBTRACT", frame["X"], 0.5, name="Wall Frame X"), WALL_ELLIPSE[0], name="Wall Across")
-    up = g.math("DIVIDE", g.math("SUBTRACT", frame["Y"], WALL_CENTRE, name="Wall Frame Y"), WALL_ELLIPSE[1], name="Wall Up")
-    out = g.math("SQRT", g.math("MULTIPLY_ADD", across, across, g.math("MULTIPLY", up, up, name="Wall Up Squared"),
-                                name="Wall Out Squared"), name="Wall Out")
+    across = g.math("DIVIDE", g.math("SUBTRACT", frame["X"], place["X"], name="Wall Frame X"), WALL_ELLIPSE[0],
+                    name="Wall Across")
+    up = g.math("DIVIDE", g.math("SUBTRACT", frame["Y"], place["Y"], name="Wall Frame Y"), WALL_ELLIPSE[1], name="Wall Up")
+    out = g.math("DIVIDE", g.math("SQRT", g.math("MULTIPLY_ADD", across, across, g.math(
+        "MULTIPLY", up, up, name="Wall Up Squared"), name="Wall Out Squared"), name="Wall Out Unscaled"),
+        place["Z"], name="Wall Out")
     ragged = g.math("MULTIPLY_ADD", wobble, WALL_RAG, out, name="Wall Reach Ragged")
     fade = g.clamp(g.math("MULTIPLY_ADD", ragged, 1.0 / WALL_SPAN, -WALL_NEAR / WALL_SPAN, name="Wall Fades"),
                    name="Wall Faded")

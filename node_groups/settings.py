@@ -16,7 +16,7 @@ from dataclasses import asdict, fields, replace
 from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
 from .settings_table import SIZE_VARIETY_NODE
-from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, WALL_NODE, WALL_TONE_NODE
+from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, WALL_NODE, WALL_PLACE_NODE, WALL_TONE_NODE
 from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLIFY, STAGES  # noqa: F401 (their names, here too)
 
 # The CET's size: wide enough that u repeats rarely on screen, tall enough for smooth tones.
@@ -133,6 +133,8 @@ class CharcoalSettings:
             # The wall's darkest tone, as an enhanced shade: `wall` of WALL_DEPTH below the paper
             # light (the ground's curve holds the paper light in its points the same way).
             values[(WALL_TONE_NODE, "Value_001")] = self.paper_light * (1.0 - WALL_DEPTH * self.wall)
+            values[(WALL_PLACE_NODE, "X")], values[(WALL_PLACE_NODE, "Y")], values[(WALL_PLACE_NODE, "Z")] = \
+                wall_place(self.table_edge)
             a, b, c = self.table_edge
             values[(TABLE_EDGE_NODE, "Vector_001")] = (a, b, -c)
             runs_off_right, lifted_at = table_line_ends(self.table_edge)
@@ -165,6 +167,17 @@ def table_line_ends(table_edge) -> tuple:
     # Lifted late (0.90 .. 0.96): earlier, a line behind a figure near the sheet's side "stops at
     # the leg and never picks up again, as if masked".
     return h >= 0.5, 0.90 + 0.06 * ((h * 7.31) % 1.0)
+
+
+def wall_place(table_edge) -> tuple:
+    """(centre across, centre up, size) of the wall's hatched ellipse in the frame (window
+    coordinates; size times WALL_ELLIPSE): the scene's own, from a hash of where its table edge
+    lies, so the wall is not laid in one place in every drawing (a viewer shown ten saw "hatching
+    concentrated in an oval behind the objects" in all of them)."""
+    a, b, c = (float(v) for v in table_edge)
+    spread = math.sin(a * 39.3468 + b * 11.1351 + c * 0.8127) * 24634.6345
+    h = spread - math.floor(spread)
+    return 0.5 + 0.24 * (h - 0.5), 0.6 + 0.12 * ((h * 5.17) % 1.0 - 0.5), 0.85 + 0.3 * ((h * 3.71) % 1.0)
 
 
 PRESETS = {

@@ -39,6 +39,7 @@ TABLE_EDGE_NODE = "Table Edge"
 TABLE_ENDS_NODE = "Table Line Ends"  # which side the line runs off, where it is lifted (from the edge)
 WALL_NODE = "Wall Weight"  # a ground's: the wall behind the table's back edge
 WALL_TONE_NODE = "Wall Tone"  # its darkest tone as an enhanced shade (from `wall` and the paper light)
+WALL_PLACE_NODE = "Wall Place"  # where its ellipse lies and how large (from the table edge)
 PAPER_NODE = "Charcoal Paper"
 
 DEGREES = "v * 0.017453292519943295"  # driver expression: degrees to radians

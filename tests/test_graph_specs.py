@@ -1,5 +1,6 @@
 """The node-graph specs, checked without Blender: valid, readable layout, settings mapping."""
 
+import numpy as np
 import pytest
 
 from charcoal.node_groups import CharcoalSettings, PRESETS, enhance_spec, material_spec, smudge_spec
@@ -158,3 +159,22 @@ def test_each_scene_has_its_own_table_line_ends():
     right, lifted = ends[7]
     assert settings.socket_values()[("Table Line Ends", "X")] == float(right)
     assert settings.socket_values()[("Table Line Ends", "Y")] == lifted
+
+
+def test_each_scene_lays_its_wall_in_its_own_place():
+    """The wall's ellipse moves and grows by the scene (its table edge), within the frame's upper
+    middle; the same scene keeps its own; its darkest tone follows `wall` and the paper light."""
+    from charcoal.node_groups.settings import WALL_DEPTH, wall_place
+
+    edges = [(0.0, 0.3 + 0.01 * i, 40.0 + 3.7 * i) for i in range(200)]
+    places = [wall_place(e) for e in edges]
+    across, up, size = (np.array(p) for p in zip(*places))
+    assert 0.38 <= across.min() and across.max() <= 0.62 and across.std() > 0.04
+    assert 0.54 <= up.min() and up.max() <= 0.66 and up.std() > 0.02
+    assert 0.85 <= size.min() and size.max() <= 1.15 and size.std() > 0.05
+    assert wall_place(edges[7]) == places[7]
+    values = CharcoalSettings(light="shadow", table_edge=edges[7], wall=0.8, paper_light=0.6).socket_values()
+    assert (values[("Wall Place", "X")], values[("Wall Place", "Y")], values[("Wall Place", "Z")]) == places[7]
+    assert values[("Wall Tone", "Value_001")] == pytest.approx(0.6 * (1 - WALL_DEPTH * 0.8))
+    assert values[("Wall Weight", "Value_001")] == 0.8
+    assert ("Wall Place", "X") not in CharcoalSettings(wall=0.8).socket_values()  # a figure's: no wall
