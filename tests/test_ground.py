@@ -39,6 +39,18 @@ def _table_tone_reach(x, y):
     return np.hypot(x / ORTHO / 0.5, y / ORTHO / 0.6)
 
 
+def _side_view_scene(bpy, size):
+    """The unit sphere seen from the side by a perspective camera, looking along +y a little down
+    (so the table's back edge and the wall behind it are in the picture)."""
+    scene, sphere = sphere_scene(size, segments=32, rings=16)
+    camera = scene.camera
+    camera.data.type = "PERSP"
+    camera.location = (0.0, -9.0, 2.5)
+    camera.rotation_euler = (1.32, 0.0, 0.0)
+    bpy.context.view_layer.update()
+    return scene, sphere, camera
+
+
 def _cube_scene(bpy, light="sun", preset="lightly_shaded"):
     from charcoal.charcoal_addon import api
 
@@ -264,12 +276,7 @@ def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     from charcoal.charcoal_addon import api
     from charcoal.node_groups.settings import table_line_ends
 
-    scene, sphere = sphere_scene(160, segments=32, rings=16)
-    camera = scene.camera
-    camera.data.type = "PERSP"
-    camera.location = (0.0, -9.0, 2.5)
-    camera.rotation_euler = (1.32, 0.0, 0.0)  # looking along +y, a little down
-    bpy_module.context.view_layer.update()
+    scene, sphere, camera = _side_view_scene(bpy_module, 160)
     api.apply([sphere], preset="light_sketch")
     api.add_ground(scene=scene, table_line=0.0)
     without = render(tmp_path, "without", scene, samples=2)
@@ -315,12 +322,7 @@ def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path
     from charcoal.charcoal_addon.engine.ground import WALL
 
     size = 160
-    scene, sphere = sphere_scene(size, segments=32, rings=16)
-    camera = scene.camera
-    camera.data.type = "PERSP"
-    camera.location = (0.0, -9.0, 2.5)
-    camera.rotation_euler = (1.32, 0.0, 0.0)  # looking along +y, a little down
-    bpy_module.context.view_layer.update()
+    scene, sphere, camera = _side_view_scene(bpy_module, size)
     api.apply([sphere], preset="lightly_shaded")
     api.add_ground(scene=scene, wall=0.0)
     bare = render(tmp_path, "bare", scene, samples=2)
