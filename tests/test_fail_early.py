@@ -88,3 +88,12 @@ def test_a_batch_failing_at_frame_3_keeps_frames_1_and_2(bpy_module, tmp_path):
     finally:
         bpy.app.handlers.frame_change_post.remove(break_at_3)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f_0001.png", "f_0002.png"]
+
+
+def test_a_bad_wall_fails_before_blender_works(bpy_module, capsys, tmp_path):
+    out = str(tmp_path / "x.png")
+    for argv, says in ((["--wall", "1.5"], "wall must be"), (["--wall", "nan"], "wall must be"),
+                       (["--wall", "x"], "expected a number"), (["--wall", "0.5", "--no-ground"], "--ground")):
+        assert says in one_line_error(capsys, ["render", "-o", out, "--resolution", "16x16", *argv])
+    assert "Charcoal" not in bpy_module.data.materials  # nothing was built
+    assert list(tmp_path.iterdir()) == []
