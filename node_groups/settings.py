@@ -200,7 +200,9 @@ PRESETS = {
     # top"; at 0.6 the strokes along the form show through (it won a side-by-side, session 7).
     # Paper left from 0.65 (it was 0.8): rubbed up to the lights, every viewer of the flat-box
     # scenes called the smudged drawing "marble", "a painterly filter", "no light area left as
-    # clean paper" (two rounds, session 11).
+    # clean paper" (two rounds, session 11). Broader strokes (grain scale 2.8, from 1.8) lost 9 to 1
+    # side by side, 6 undecided: the finer, "thin crossing hatch lines like a real stick of
+    # charcoal", the broader "a soft airbrushed gradient" (session 15).
     "smudged": CharcoalSettings(gamma=1.6, paper_light=0.65, hatching=0.5, smudge=0.6, underlayer=0.45),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).

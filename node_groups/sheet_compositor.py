@@ -37,7 +37,9 @@ FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # 0.6) won a side-by-side from either side (session 8), but two viewers of session 12 saw that
 # chalk as "blocky white pixel specks", "salt noise, not dabs of chalk": 0.6 of it on the tooth.
 # (Faint chalk touched lightly, its tooth share cut as LIGHT_TOUCH cuts charcoal's, against the
-# "specks": no difference in 16 of 16 side-by-sides, session 14.)
+# "specks": no difference in 16 of 16 side-by-sides, session 14. At 0.3 on the tooth, smoother:
+# lost 16 of 16, though only zoomed in, "smoother, filled highlights, like a digital soft brush";
+# the broken chalk "skipping over the paper's grain", session 15.)
 CHALK_TOOTH, CHALK_COVER, CHALK_MOST = 0.6, 0.7, 0.6
 # How much of a line the tooth breaks, by the line's darkness: LINE_TOOTH + LINE_TOOTH_DARK x
 # darkness. A heavy line is the stick dragged over the paper and breaks on it (at 0.3 for every
