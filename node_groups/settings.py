@@ -23,8 +23,10 @@ from .settings_table import GRAIN_MODES, GRAIN_SPACES, LIGHTS, OPERATORS, SIMPLI
 TEXTURE_SIZE = 512
 STROKE_OVERSAMPLE = 2  # stroke texture texels per texel of the settings (1024 texels across)
 # How far below the paper light a ground's wall is hatched at `wall` 1 (its darkest tone, in the
-# middle of the frame): 0.5 of the paper light; the ground's default 0.8 hatches it to 0.6.
-WALL_DEPTH = 0.5
+# middle of the frame): 0.625 of it; the ground's default 0.8 hatches it to 0.5 of the paper light.
+# Side by side, that wall beat one at 0.6 by 15 to 0 (1 undecided, most picks zoomed in), and 0.6
+# beat 0.78 by 16 to 0 (session 15): the more worked wall read as "a person building up tone".
+WALL_DEPTH = 0.625
 
 
 @table_fields(MATERIAL)

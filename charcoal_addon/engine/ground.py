@@ -59,8 +59,8 @@ TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 TABLE_LINE = 0.85  # its darkness by default
 TABLE_TONE = 0.5  # the open table in the middle of the frame, hatched to tone 0.8 by default
 TABLE_TONE_DEPTH = 0.4  # the table's tone at table_tone 1: 0.6 (as a share of the paper light)
-# The wall behind the table's back edge, hatched to 1 - 0.8 x WALL_DEPTH (settings.py) of the paper
-# light by default: a bare wall lost 16 side-by-sides of 16 to this one (session 15).
+# The wall behind the table's back edge, hatched to 1 - 0.8 x WALL_DEPTH (settings.py), 0.5 of the
+# paper light, by default: a bare wall lost 16 side-by-sides of 16 to a hatched one (session 15).
 WALL = 0.8
 
 
