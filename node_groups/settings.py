@@ -157,15 +157,20 @@ class CharcoalSettings:
         return values
 
 
+def _edge_hash(table_edge, weights, scale: float) -> float:
+    """A scene's own number in [0, 1) from where its table edge lies (the fractional part of a
+    scaled sine, the shader hash): each use takes its own weights, so they do not agree."""
+    spread = math.sin(sum(float(v) * w for v, w in zip(table_edge, weights))) * scale
+    return spread - math.floor(spread)
+
+
 def table_line_ends(table_edge) -> tuple:
     """(runs off on the right, lifted at): which side of the sheet a table line runs off, and
     where across the frame (0 .. 1, from the side it runs off) it is lifted on the other; the
     scene's own, a hash of where its table edge lies. A hand does not start every drawing's line
     at the same side (viewers shown six pictures: "the same table line in every image, from the
     left edge to about x 590: a template")."""
-    a, b, c = (float(v) for v in table_edge)
-    spread = math.sin(a * 12.9898 + b * 78.233 + c * 0.3719) * 43758.5453
-    h = spread - math.floor(spread)
+    h = _edge_hash(table_edge, (12.9898, 78.233, 0.3719), 43758.5453)
     # Lifted late (0.90 .. 0.96): earlier, a line behind a figure near the sheet's side "stops at
     # the leg and never picks up again, as if masked".
     return h >= 0.5, 0.90 + 0.06 * ((h * 7.31) % 1.0)
@@ -176,9 +181,7 @@ def wall_place(table_edge) -> tuple:
     coordinates; size times WALL_ELLIPSE): the scene's own, from a hash of where its table edge
     lies, so the wall is not laid in one place in every drawing (a viewer shown ten saw "hatching
     concentrated in an oval behind the objects" in all of them)."""
-    a, b, c = (float(v) for v in table_edge)
-    spread = math.sin(a * 39.3468 + b * 11.1351 + c * 0.8127) * 24634.6345
-    h = spread - math.floor(spread)
+    h = _edge_hash(table_edge, (39.3468, 11.1351, 0.8127), 24634.6345)
     return 0.5 + 0.24 * (h - 0.5), 0.6 + 0.12 * ((h * 5.17) % 1.0 - 0.5), 0.85 + 0.3 * ((h * 3.71) % 1.0)
 
 
