@@ -65,6 +65,13 @@ OPEN_TABLE_SHADE, TABLE_TONE_ELLIPSE, TABLE_TONE_NEAR, TABLE_TONE_SPAN = 0.97, (
 # (0.5, 0.6) of the frame: settings.wall_place), its reach ragged by the jitter's strokes (up to
 # WALL_RAG more), back to paper over WALL_SPAN.
 WALL_ELLIPSE, WALL_NEAR, WALL_SPAN, WALL_RAG = (0.8, 0.5), 0.45, 0.6, 0.4
+# And back to paper before the ground's own edge (its Generated coordinates: 0 at the middle, 1
+# at the edge of its square): from a low camera the far edge of the plane lay across the frame
+# under the wall's hatching as a hard line (viewers: "a ruler-straight upper edge on the table
+# tone, edge to edge", "a filled rectangle with noise"). Thinned out from WALL_FAR_FROM of the
+# way out, gone WALL_FAR_SPAN further, the reach ragged by the jitter's strokes (up to
+# WALL_FAR_RAG sooner); far enough out to leave the wall as it was to the eye below it.
+WALL_FAR_FROM, WALL_FAR_SPAN, WALL_FAR_RAG = 0.4, 0.45, 0.25
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -232,6 +239,18 @@ def _open_table(g: Graph, shade):
     return g.math("MINIMUM", shade, held, name="Shade With Open Table")
 
 
+def _before_the_ground_ends(g: Graph, wobble):
+    """0 .. 1: how far the wall has faded towards the ground's own edge (see WALL_FAR_FROM)."""
+    square = g.add("ShaderNodeSeparateXYZ", "Ground Square", Vector=g.add(
+        "ShaderNodeTexCoord", "Ground Coordinate")["Generated"])
+    out = [g.math("ABSOLUTE", g.math("MULTIPLY_ADD", square[axis], 2.0, -1.0, name=f"Ground {axis} Centred"),
+                  name=f"Ground {axis} Out") for axis in "XY"]
+    edge = g.math("MULTIPLY_ADD", wobble, WALL_FAR_RAG, g.math("MAXIMUM", *out, name="Ground Out"),
+                  name="Ground Out Ragged")
+    return g.clamp(g.math("MULTIPLY_ADD", edge, 1.0 / WALL_FAR_SPAN, -WALL_FAR_FROM / WALL_FAR_SPAN,
+                          name="Wall Far Fades"), name="Wall Far Faded")
+
+
 def _wall(g: Graph, enhanced, beyond, wobble):
     """The enhanced shade with the wall past the table's back edge hatched in: at its darkest
     (`Wall Tone`, from `wall`) in the middle of the frame, back to paper towards the frame's
@@ -255,6 +274,7 @@ def _wall(g: Graph, enhanced, beyond, wobble):
     ragged = g.math("MULTIPLY_ADD", wobble, WALL_RAG, out, name="Wall Reach Ragged")
     fade = g.clamp(g.math("MULTIPLY_ADD", ragged, 1.0 / WALL_SPAN, -WALL_NEAR / WALL_SPAN, name="Wall Fades"),
                    name="Wall Faded")
+    fade = g.math("MAXIMUM", fade, _before_the_ground_ends(g, wobble), name="Wall Fade")
     wall = g.math("MULTIPLY_ADD", fade, g.math("SUBTRACT", 1.0, darkest, name="Wall To Paper"), darkest, name="Wall Shade")
     where = g.math("MULTIPLY", beyond, g.math("GREATER_THAN", weight, 0.0, name="Wall On"), name="On The Wall")
     return g.mix(where, enhanced, wall, name="Table Or Wall")

@@ -313,8 +313,9 @@ def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
 
 def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path):
     """Seen from the side, the ground hatches the wall past the table's back edge: strokes with
-    paper between them in the middle of the frame, thinning out towards the frame's top corners;
-    the table in front of the edge is untouched; none at wall 0, and none from above."""
+    paper between them in the middle of the frame, thinning out towards the frame's top corners
+    and gone before the ground's own far edge; the table in front of the edge is untouched; none
+    at wall 0, and none from above."""
     from bpy_extras.object_utils import world_to_camera_view
     from mathutils import Vector
 
@@ -347,6 +348,15 @@ def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path
     assert 0.08 < marked[wall].mean() < 0.9, marked[wall].mean()
     assert bare[wall].mean() - hatched[wall].mean() > 0.035
     assert marked[corners].mean() < 0.5 * marked[wall].mean()  # thinning out towards the corners
+    # And gone before the ground's own far edge, which a low camera sees across the frame: no
+    # hard, ruled upper edge to the hatching.
+    ground = bpy_module.data.objects["Charcoal Ground"]
+    far = max((ground.matrix_world @ v.co).y for v in ground.data.vertices)
+    far_row = round((1.0 - world_to_camera_view(scene, camera, Vector((0.0, far, ground.location.z))).y) * size)
+    under_edge = (rows > far_row) & (rows <= far_row + 4) & clear & (np.abs(columns - size / 2) < 0.42 * size)
+    assert 0 < far_row < row - 45 and under_edge.sum() > 100 and (bare[under_edge] > 0.97).mean() > 0.99
+    # (0.15 of it marked there before the wall thinned out towards the ground's edge)
+    assert marked[under_edge].mean() < 0.02, marked[under_edge].mean()
     # In front of the table's edge nothing changes: the table, its shadows and the sphere.
     front = rows > row + 14
     assert np.abs(hatched[front] - bare[front]).max() <= 2 / 255

@@ -32,7 +32,9 @@ from .messages import CharcoalError
 GROUND_NAME = "Charcoal Ground"
 LIGHT_NAME = "Charcoal Shadow Light"
 TAG = "charcoal_ground"  # on every ID made here: the ground object, its mesh, its lamp
-SIZE = 60.0  # the plane's side, in figure radii: its far edge is well past any framing
+# The plane's side, in figure radii: a low camera sees its far edge, where the wall has faded out
+# first (charcoal_material.WALL_FAR_FROM); a larger plane only moves that edge nearer the horizon.
+SIZE = 60.0
 # The ground's operator: open ground (2/3 of the light or more) is bare paper; the cast or the
 # contact shadow alone (contact / (1 + contact) of the light: 1/2 at contact 1) a mid-dark 0.3;
 # both, where they meet, the darkest.
