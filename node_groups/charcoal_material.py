@@ -258,7 +258,10 @@ def _wall(g: Graph, enhanced, beyond, wobble):
     do; the nested strokes draw it with the figures' own marks. Nothing where `wall` is 0.
     Viewers shown the same drawings with the wall bare and hatched chose the hatched wall 16
     times of 16, in every style ("the background worked in by hand, the pale gourd set off
-    against it, a typical charcoal still-life approach"; session 15)."""
+    against it, a typical charcoal still-life approach"; session 15). Tried and left (session 16):
+    its strokes laid on the frame at a diagonal instead of the ground's (3 for, 3 against, 10
+    undecided side by side); both stroke directions in regions (a woven, parquet look); a rubbed
+    underlayer under its strokes (a smooth grey cloud)."""
     weight = g.math("MULTIPLY", 1.0, 0.0, name=WALL_NODE, label="Wall weight")
     darkest = g.math("MULTIPLY", 1.0, 1.0, name=WALL_TONE_NODE, label="Wall's darkest (enhanced shade)")
     place = g.add("ShaderNodeSeparateXYZ", "Wall Place Parts", Vector=g.add(

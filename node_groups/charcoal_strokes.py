@@ -29,7 +29,11 @@ STROKES_VERSION = 9  # 2: chalk laid in strokes; 3: softer chalk, sharper region
 # ramp (no blobs), chalk gathered in the brightest part;
 # 7: chalk hatched along the main strokes; 8: the rub nearly even (its streaks at 0.2, the smudge's at +-0.15);
 # 9: the deepest shadows pressed towards the heaviest charcoal in streaks (Deep Press)
-UNDER_BELOW = 0.75  # the tone under which the underlayer is laid (growing to `Underlayer` at 0)
+# The tone under which the underlayer is laid (growing to `Underlayer` at 0). Laid instead as the
+# broad field's soft strokes, nested by the tone, so no smooth ramp is left under the darks: each
+# of two viewers shown half the scenes one way and half the other scored both alike (2.5 and 2.5;
+# 2.25 smooth, 2.0 in strokes; session 16).
+UNDER_BELOW = 0.75
 PRESS_BELOW = 0.5  # the tone under which the hand presses harder (fully at 0, by `Deep Press`)
 PRESS_FROM = 0.35  # the rubbed field's value from which a streak is pressed (fully 0.25 above)
 # How far the rubbed field's streaks spread the rubbed tone about its mean, and the smudge's

@@ -199,6 +199,7 @@ PRESETS = {
                                      smudge=0.0, underlayer=0.0, size_variety=0.5, mark_width=2.0, deep_press=0.0),
     # More paper left bare (0.6; at 0.7 "the box's face covered in an even, blotchy speckle": it won
     # a side-by-side from either side, session 7).
+    # Unrubbed (smudge 0) against 0.25, side by side: 8 for, 7 against, 1 undecided (session 16).
     "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.6, hatching=0.4, smudge=0.25),  # missile, pig
     # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus). Rubbed
     # 0.6 of the way: fully rubbed, spheres read as "smooth photographic gradients with speckle on
@@ -207,7 +208,8 @@ PRESETS = {
     # scenes called the smudged drawing "marble", "a painterly filter", "no light area left as
     # clean paper" (two rounds, session 11). Broader strokes (grain scale 2.8, from 1.8) lost 9 to 1
     # side by side, 6 undecided: the finer, "thin crossing hatch lines like a real stick of
-    # charcoal", the broader "a soft airbrushed gradient" (session 15).
+    # charcoal", the broader "a soft airbrushed gradient" (session 15). Rubbed 0.4 of the way
+    # against 0.6: 7 for, 6 against, 3 undecided, no pick at first glance (session 16).
     "smudged": CharcoalSettings(gamma=1.6, paper_light=0.65, hatching=0.5, smudge=0.6, underlayer=0.45),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).

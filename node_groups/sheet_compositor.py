@@ -168,7 +168,10 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     # (A fifth pass 6 px off, a "restated" line, was read by two viewers as "a thin, clean traced
     # edge apart from the mass" and "a stray hairline": not kept.)
     # Offsets of a pixel (at 2, the copies read as "doubled, ghosted edges" once the lit side's
-    # line was drawn).
+    # line was drawn). Two mock-ups in numpy on the finished line, side by side (session 16): the
+    # line wandering off the silhouette by a slow 2.5 px displacement, 3 for, 3 against, 10
+    # undecided ("a shifted copy"); and lost where both of its sides are dark (a shadow side on
+    # its cast shadow, merged as artists do), 4 for, 5 against, 7 undecided ("blob-like masses").
     for i, (dx, dy, share, fade) in enumerate(((0, 0, 0.75, "pressed"), (1, 1, 0.55, "eased"), (1, -1, 0.5, "up"),
                                                (-1, 1, 0.5, "down"))):
         # The fade comes first: a node takes its first input's domain, and a shifted copy's

@@ -184,6 +184,8 @@ def stroke_field(
         cx, cy, order, lengths = _in_rows(cx, cy, order, lengths, math.radians(angle), thickness, length, width, height,
                                           rng)
     tone = operator.apply_unit(order)  # the CET's grain coordinate y = C(U)
+    # Straight: bowed by a quarter of the half length (a wrist's arc, most one way) the strokes
+    # were 5 for, 6 against, 5 undecided side by side, "curly swirls that look like noise" (session 16).
     pressure_start = rng.uniform(0.75, 1.0, count)  # heavier where the stick lands
     field = np.zeros(height * width, dtype=np.float64)
     # Strokes in batches of similar size, each over a square window around its centre.

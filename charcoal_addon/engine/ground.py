@@ -45,6 +45,9 @@ GROUND_TONES = ((0.0, 0.05), (0.32, 0.05), (0.35, 0.3), (0.635, 0.3), (0.655, 1.
 # vanishing point (viewers: "radiate from a point"), yet at 8 degrees, with the table tone drawn
 # only near the figures, the cast shadows read as "soft, blended, airbrush-like blobs" and the
 # figures as floating on a blank table: 20 degrees and the wide table tone won 16 of 16 (session 14).
+# Level strokes (0 degrees: lines parallel to the picture do not converge) lost 14 of 14 decided
+# side-by-sides to the fan (session 16): "flat, evenly spaced horizontal dashes that look stamped",
+# "a scan-line texture"; the fan read as "strokes swung by a hand".
 GROUND_STROKE_ANGLE = 20.0
 # Longer strokes than the figures' (texels): the table laid with a hand's repeated sweep. At the
 # figures' 18 viewers saw "the same short dashes at the same angle, as if stamped"; at 40 the longer
@@ -58,7 +61,10 @@ GROUND_PAPER_LIGHT = 0.75
 GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
-TABLE_LINE = 0.85  # its darkness by default
+# Its darkness by default. The drawings with and without it, side by side: 16 of 16 undecided
+# ("one side just has an extra edge line that a person or a filter could equally have drawn",
+# session 16), though single drawings' viewers name its even width ("ruler-straight").
+TABLE_LINE = 0.85
 TABLE_TONE = 0.5  # the open table in the middle of the frame, hatched to tone 0.8 by default
 TABLE_TONE_DEPTH = 0.4  # the table's tone at table_tone 1: 0.6 (as a share of the paper light)
 # The wall behind the table's back edge, hatched to 1 - 0.8 x WALL_DEPTH (settings.py), 0.5 of the
