@@ -48,11 +48,11 @@ INSIDE_BLENDER = textwrap.dedent('''
 ''')
 
 
-def test_zip_leaves_out_tests_tools_ci_and_caches(tmp_path):
+def test_zip_leaves_out_tests_ci_and_caches(tmp_path):
     zip_path = build(tmp_path)
     names = zipfile.ZipFile(zip_path).namelist()
     assert "blender_manifest.toml" in names and "__init__.py" in names and "textures/cet.py" in names
-    assert not [n for n in names if n.startswith(("tests/", ".ci/", "docs/", "tools/", ".venv")) or "__pycache__" in n
+    assert not [n for n in names if n.startswith(("tests/", ".ci/", "docs/", ".venv")) or "__pycache__" in n
                 or n.endswith((".pyc", ".zip")) or "cache" in n.split("/")[0]]
 
 

@@ -5,12 +5,12 @@ round needs the same things: scenes that are in no test and no gallery, the draw
 the way a user renders them, neutral names, and for a comparison the two sides balanced. This
 script makes them, so rounds of different sessions can be compared (same scenes, same sheets):
 
-    .venv/bin/python tools/look/look.py scenes OUT/scenes          # eight still lifes (.blend)
-    .venv/bin/python tools/look/look.py round OUT/scenes OUT/base  # one drawing per scene
-    .venv/bin/python tools/look/look.py round OUT/scenes OUT/new --extra "--wall 1"
-    .venv/bin/python tools/look/look.py viewer OUT/base OUT/shown  # img_a.png .. and key.txt
-    .venv/bin/python tools/look/look.py pairs OUT/base OUT/new OUT/pairs
-    .venv/bin/python tools/look/look.py split OUT/base OUT/new OUT/split
+    .venv/bin/python tests/look/look.py scenes OUT/scenes          # eight still lifes (.blend)
+    .venv/bin/python tests/look/look.py round OUT/scenes OUT/base  # one drawing per scene
+    .venv/bin/python tests/look/look.py round OUT/scenes OUT/new --extra "--wall 1"
+    .venv/bin/python tests/look/look.py viewer OUT/base OUT/shown  # img_a.png .. and key.txt
+    .venv/bin/python tests/look/look.py pairs OUT/base OUT/new OUT/pairs
+    .venv/bin/python tests/look/look.py split OUT/base OUT/new OUT/split
 
 `pairs` writes two folders (`a`, and `b` with every pair's sides swapped), one for each of two
 viewers, with as many pairs showing the first round on the left as on the right; `split` writes
