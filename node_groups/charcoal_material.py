@@ -72,6 +72,12 @@ WALL_ELLIPSE, WALL_NEAR, WALL_SPAN, WALL_RAG = (0.8, 0.5), 0.45, 0.6, 0.4
 # way out, gone WALL_FAR_SPAN further, the reach ragged by the jitter's strokes (up to
 # WALL_FAR_RAG sooner); far enough out to leave the wall as it was to the eye below it.
 WALL_FAR_FROM, WALL_FAR_SPAN, WALL_FAR_RAG = 0.4, 0.45, 0.25
+# Near the horizon the far ground is foreshortened into a few rows, and so is that fade: under a
+# nearly level camera the hatching still stopped "in a razor-straight horizontal edge". So it
+# also thins out by how low the camera's ray runs over the ground there (the sine of its angle,
+# the Incoming vector's height): from WALL_LOW_FROM to paper at WALL_LOW_TO, about 3.5 degrees
+# of the picture, whatever the foreshortening.
+WALL_LOW_FROM, WALL_LOW_TO = 0.09, 0.03
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -239,19 +245,24 @@ def _open_table(g: Graph, shade):
     return g.math("MINIMUM", shade, held, name="Shade With Open Table")
 
 
-def _before_the_ground_ends(g: Graph, wobble):
-    """0 .. 1: how far the wall has faded towards the ground's own edge (see WALL_FAR_FROM)."""
+def _before_the_ground_ends(g: Graph, wobble, incoming):
+    """0 .. 1: how far the wall has faded towards the ground's own edge and towards the horizon
+    (see WALL_FAR_FROM, WALL_LOW_FROM)."""
     square = g.add("ShaderNodeSeparateXYZ", "Ground Square", Vector=g.add(
         "ShaderNodeTexCoord", "Ground Coordinate")["Generated"])
     out = [g.math("ABSOLUTE", g.math("MULTIPLY_ADD", square[axis], 2.0, -1.0, name=f"Ground {axis} Centred"),
                   name=f"Ground {axis} Out") for axis in "XY"]
     edge = g.math("MULTIPLY_ADD", wobble, WALL_FAR_RAG, g.math("MAXIMUM", *out, name="Ground Out"),
                   name="Ground Out Ragged")
-    return g.clamp(g.math("MULTIPLY_ADD", edge, 1.0 / WALL_FAR_SPAN, -WALL_FAR_FROM / WALL_FAR_SPAN,
-                          name="Wall Far Fades"), name="Wall Far Faded")
+    far = g.clamp(g.math("MULTIPLY_ADD", edge, 1.0 / WALL_FAR_SPAN, -WALL_FAR_FROM / WALL_FAR_SPAN,
+                         name="Wall Far Fades"), name="Wall Far Faded")
+    low = g.add("ShaderNodeSeparateXYZ", "Ray Over Ground", Vector=incoming)["Z"]
+    low = g.clamp(g.math("MULTIPLY_ADD", low, -1.0 / (WALL_LOW_FROM - WALL_LOW_TO),
+                         WALL_LOW_FROM / (WALL_LOW_FROM - WALL_LOW_TO), name="Wall Low Fades"), name="Wall Low Faded")
+    return g.math("MAXIMUM", far, low, name="Wall Far Or Low")
 
 
-def _wall(g: Graph, enhanced, beyond, wobble):
+def _wall(g: Graph, enhanced, beyond, wobble, incoming):
     """The enhanced shade with the wall past the table's back edge hatched in: at its darkest
     (`Wall Tone`, from `wall`) in the middle of the frame, back to paper towards the frame's
     edges over a reach made ragged by the jitter's strokes, so the marks thin out as a hand's
@@ -277,7 +288,7 @@ def _wall(g: Graph, enhanced, beyond, wobble):
     ragged = g.math("MULTIPLY_ADD", wobble, WALL_RAG, out, name="Wall Reach Ragged")
     fade = g.clamp(g.math("MULTIPLY_ADD", ragged, 1.0 / WALL_SPAN, -WALL_NEAR / WALL_SPAN, name="Wall Fades"),
                    name="Wall Faded")
-    fade = g.math("MAXIMUM", fade, _before_the_ground_ends(g, wobble), name="Wall Fade")
+    fade = g.math("MAXIMUM", fade, _before_the_ground_ends(g, wobble, incoming), name="Wall Fade")
     wall = g.math("MULTIPLY_ADD", fade, g.math("SUBTRACT", 1.0, darkest, name="Wall To Paper"), darkest, name="Wall Shade")
     where = g.math("MULTIPLY", beyond, g.math("GREATER_THAN", weight, 0.0, name="Wall On"), name="On The Wall")
     return g.mix(where, enhanced, wall, name="Table Or Wall")
@@ -464,7 +475,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     curve = g.add("ShaderNodeFloatCurve", CURVE_NODE, label="Operator Curve C", Factor=1.0, Value=shade)
     enhanced = curve["Value"]
     if table is not None:
-        enhanced = _wall(g, enhanced, beyond, wobble)
+        enhanced = _wall(g, enhanced, beyond, wobble, geometry["Incoming"])
     lookup = {"Shade": shade, "Curve Shade": enhanced, "Grain Position": position}
     if mode == "strokes":
         lookup["Grain Position"], form = _turned_per_object(g, position, _form_normal(g, space, normal, object_scale))

@@ -1,5 +1,7 @@
 """The ground: only the figures' cast and contact shadows, drawn in charcoal; nothing else of it."""
 
+import math
+
 import numpy as np
 import pytest
 
@@ -313,9 +315,9 @@ def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
 
 def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path):
     """Seen from the side, the ground hatches the wall past the table's back edge: strokes with
-    paper between them in the middle of the frame, thinning out towards the frame's top corners
-    and gone before the ground's own far edge; the table in front of the edge is untouched; none
-    at wall 0, and none from above."""
+    paper between them in the middle of the frame, thinning out towards the frame's top corners,
+    gone before the ground's own far edge and, under a level camera, near the horizon; the table
+    in front of the edge is untouched; none at wall 0, and none from above."""
     from bpy_extras.object_utils import world_to_camera_view
     from mathutils import Vector
 
@@ -360,6 +362,24 @@ def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path
     # In front of the table's edge nothing changes: the table, its shadows and the sphere.
     front = rows > row + 14
     assert np.abs(hatched[front] - bare[front]).max() <= 2 / 255
+    # A level camera half a unit above the table: the far ground is foreshortened into a few rows
+    # under the horizon. Where the camera's ray runs under 1.4 degrees over the ground there the
+    # wall has thinned out to paper (WALL_LOW_FROM), though the ground's own fade has not begun:
+    # the enhanced stage there is paper (0.64 on average before, 8% of it paper).
+    height = 0.5
+    camera.location, camera.rotation_euler = (0.0, -9.0, ground.location.z + height), (math.pi / 2, 0.0, 0.0)
+    bpy_module.context.view_layer.update()
+    api.configure(api.add_ground(scene=scene), stage="enhanced")
+    level = render(tmp_path, "level", scene, samples=1)
+    spread = math.tan(camera.data.angle / 2.0)
+    across = ((columns + 0.5) / size - 0.5) * 2.0 * spread
+    up = (0.5 - (rows + 0.5) / size) * 2.0 * spread
+    lowness = -up / np.sqrt(across ** 2 + 1.0 + up ** 2)  # the sine of the ray's angle under the horizon
+    reach = height / np.maximum(-up, 1e-9)  # how far along the view it meets the ground
+    out = np.maximum(np.abs(across * reach), np.abs(camera.location.y + reach - ground.location.y)) / (
+        far - ground.location.y)  # the ground's Generated coordinates, 0 at its middle, 1 at its edge
+    low = (lowness > 0.005) & (lowness < 0.025) & (out < 0.35) & (np.abs(across) > 0.3 * spread)
+    assert low.sum() > 100 and (level[low] > 0.97).mean() > 0.9 and level[low].mean() > 0.97, level[low].mean()
     camera.location, camera.rotation_euler = (0.0, 0.0, 10.0), (0.0, 0.0, 0.0)
     bpy_module.context.view_layer.update()
     assert api.settings_of(api.add_ground(scene=scene)).wall == 0.0  # from above: no back edge, no wall
