@@ -63,7 +63,10 @@ GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 # Its darkness by default. The drawings with and without it, side by side: 16 of 16 undecided
 # ("one side just has an extra edge line that a person or a filter could equally have drawn",
-# session 16), though single drawings' viewers name its even width ("ruler-straight").
+# session 16), though single drawings' viewers name its even width ("ruler-straight"). Broken into
+# stretches by a slow wave along it, its pieces read as "a straight line that stops abruptly", "a
+# stray short line at the left edge" (two viewers, half the scenes each way: 2.6 and 2.9 against
+# 2.75 and 3.0 unbroken).
 TABLE_LINE = 0.85
 TABLE_TONE = 0.5  # the open table in the middle of the frame, hatched to tone 0.8 by default
 TABLE_TONE_DEPTH = 0.4  # the table's tone at table_tone 1: 0.6 (as a share of the paper light)
