@@ -433,3 +433,23 @@ def test_a_style_that_draws_up_to_white_leaves_the_far_table_bare(bpy_module, tm
     assert far.sum() > 300
     changed = (np.abs(drawn[far] - bare[far]) > 2 / 255).mean()
     assert changed <= 0.01, changed  # (14% with the paper light of 1)
+
+
+def test_a_framed_camera_sees_the_whole_ground(bpy_module):
+    """The command line frames its camera on the figures; its clip end reaches past the ground's
+    far corners, so the ground is never cut off in a hard line across the wall's hatching (at 4 x
+    the camera's distance it was, in every mesh render's upper frame)."""
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.batch import scene_setup
+
+    scene, sphere = sphere_scene(64, segments=16, rings=8)
+    camera = scene_setup.frame_camera(scene, [sphere])
+    api.apply([sphere], preset="lightly_shaded")
+    api.add_ground(scene=scene)
+    ground = bpy_module.data.objects["Charcoal Ground"]
+    forward = camera.matrix_world.to_3x3() @ Vector((0.0, 0.0, -1.0))
+    depths = [(ground.matrix_world @ v.co - camera.matrix_world.translation).dot(forward) for v in ground.data.vertices]
+    assert max(depths) < camera.data.clip_end, (max(depths), camera.data.clip_end)
+    assert camera.data.clip_start < 0.05 * (camera.matrix_world.translation - sphere.location).length

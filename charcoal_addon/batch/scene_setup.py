@@ -8,6 +8,7 @@ import bpy
 from mathutils import Vector
 
 from ..engine import output
+from ..engine.ground import SIZE as GROUND_SIZE
 from ..engine.messages import CharcoalError, info
 
 IMPORTERS = {
@@ -162,6 +163,9 @@ def frame_camera(scene, objects, ortho=False, margin=1.1, direction=(0.35, -1.0,
     camera.location = centre + view * distance
     camera.rotation_euler = rotation.to_euler()
     bpy.context.view_layer.update()  # matrix_world is stale until the depsgraph runs
-    data.clip_start, data.clip_end = distance * 0.01, distance * 4
+    # Far enough for the whole ground (GROUND_SIZE figure radii across): clipped at 4 x the
+    # distance, its far part ended in a hard line across the wall's hatching, which the wall's
+    # own fade towards the ground's edge is there to avoid.
+    data.clip_start, data.clip_end = distance * 0.01, max(distance * 4, distance + GROUND_SIZE * radius)
     info(f"camera framed on {len(objects)} object(s), {'orthographic' if ortho else 'perspective'}")
     return camera
