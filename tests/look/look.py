@@ -232,7 +232,8 @@ def pairs(first: Path, second: Path, out: Path) -> None:
     folder b has every pair swapped, for a second viewer."""
     from PIL import Image
 
-    _check(first, ".png", "round"), _check(second, ".png", "round")
+    for drawings in (first, second):
+        _check(drawings, ".png", "round")
     names = [name for name, _, _ in ROUND]
     rng = random.Random(f"{first}{second}")
     rng.shuffle(names)
@@ -255,7 +256,8 @@ def pairs(first: Path, second: Path, out: Path) -> None:
 def split(first: Path, second: Path, out: Path) -> None:
     """Two viewers' folders of single drawings: the first sees half the scenes from the first
     round and the rest from the second; the other viewer the opposite."""
-    _check(first, ".png", "round"), _check(second, ".png", "round")
+    for drawings in (first, second):
+        _check(drawings, ".png", "round")
     names = [name for name, _, _ in ROUND]
     rng = random.Random(f"{first}{second}split")
     half = set(rng.sample(names, len(names) // 2))
