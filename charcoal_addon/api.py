@@ -287,7 +287,7 @@ def remove_paper(scene=None) -> bool:
     if removed:
         originals.restore_compositor(scene)
         if not any(charcoal_paper.read_settings(s) for s in bpy.data.scenes):
-            charcoal_paper.remove_handler()  # 4.2's render_pre refresh: no paper left to refresh
+            charcoal_paper.remove_handler()  # no paper left to refresh or draw lines on
             charcoal_paper.restore_viewports()
     return removed
 

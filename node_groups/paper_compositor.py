@@ -22,7 +22,7 @@ from .settings_table import PAPER, PAPER_NODE, socket_options, table_fields
 from .sheet_compositor import TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE, build_sheet, tiled
 
 PAPER_GROUP = "Charcoal Paper"
-PAPER_VERSION = 20  # 20: darks fill less of the tooth, chalk 0.6 on it; 19: a light passage less caught by the tooth (no dark specks); 18: the charcoal neutral on toned paper (black, not the paper's hue); 17: Lit Line (an input); 16: chalk all on the tooth (at most 0.6 of it, 70% opaque); 15: heavier lines broken more by the tooth; 14: an uneven sheet (its relief and light vary slowly); 13: heavy charcoal fills the tooth, the relief fades with the lightness squared; 12: lit lines drawn (LOST 0.5), passes 1 px off, less broken by the tooth, drier chalk; 11: chalk always broken by the tooth, lines lost in stretches and of varying width; 10: relief faded under charcoal; 9: contour from the material's pass, line pressure, drier chalk; 8: no contour on grounds or the background side; 2: Depth default from the table; 3: the sheet (tooth, colour, chalk); 4: Chalk Amount; 5: lines on the tooth; 6: line tooth 0.8; 7: tiles on the frame domain
+PAPER_VERSION = 21  # 21: construction lines (an image the add-on draws, and their weight); 20: darks fill less of the tooth, chalk 0.6 on it; 19: a light passage less caught by the tooth (no dark specks); 18: the charcoal neutral on toned paper (black, not the paper's hue); 17: Lit Line (an input); 16: chalk all on the tooth (at most 0.6 of it, 70% opaque); 15: heavier lines broken more by the tooth; 14: an uneven sheet (its relief and light vary slowly); 13: heavy charcoal fills the tooth, the relief fades with the lightness squared; 12: lit lines drawn (LOST 0.5), passes 1 px off, less broken by the tooth, drier chalk; 11: chalk always broken by the tooth, lines lost in stretches and of varying width; 10: relief faded under charcoal; 9: contour from the material's pass, line pressure, drier chalk; 8: no contour on grounds or the background side; 2: Depth default from the table; 3: the sheet (tooth, colour, chalk); 4: Chalk Amount; 5: lines on the tooth; 6: line tooth 0.8; 7: tiles on the frame domain
 PAPER_IMAGE_NODE = "Paper"
 
 
@@ -113,7 +113,7 @@ class PaperSettings:
     def socket_values(self) -> dict:
         colour = tuple(_srgb_to_linear(c) for c in paper_colour(self.colour)) + (1.0,)
         return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share, "Chalk Amount": self.chalk_amount,
-                "Paper Colour": colour, **({"Edges": self.edge_weight, "Lit Line": self.lit_line} if self.edges else {})}
+                "Paper Colour": colour, "Construction": self.construction, **({"Edges": self.edge_weight, "Lit Line": self.lit_line} if self.edges else {})}
 
     def to_dict(self) -> dict:
         return asdict(self)

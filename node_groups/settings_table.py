@@ -297,6 +297,9 @@ PAPER = (
     Setting("lit_line", "float", 0.5, hard=(0.0, 1.0), flag="--lit-line",
             help="the contour's darkness on the lit side, as a share of the shadow side's (lost and found; 0: lost)",
             section="Paper", label="Lit Line"),
+    Setting("construction", "float", 0.35, hard=(0.0, 1.0), node=PAPER_NODE, socket="Construction",
+            flag="--construction", help="darkness of the construction lines: the straight lines that block each "
+            "figure in, run past its corners and left faint (0: none)", section="Paper", label="Construction Lines"),
     Setting("passes", "bool", False, flag="--passes",
             help="register every stage pass (charcoal_shade, _enhanced, _grain, _tone) for compositing; off: only the "
             "passes the sheet reads (each pass costs render time)", section="Paper", label="Stage Passes"),

@@ -9,7 +9,8 @@ Per pixel of the rendered frame, in display values (the 'Standard' view transfor
                                                 touched lightly: less of it on the peaks)
     c_eff  = c + tooth x (h ^ ((1 - c) / c) - c)  c: the material's charcoal_chalk AOV
     sheet  = mix(colour, lum(colour), 1 - l) x bump x (1 - d_eff), then mixed towards white by c_eff
-             (l: the lightness with the contour; the charcoal is black, not the paper's hue)
+             (l: the lightness with the contour and the construction lines, each laid on the
+             tooth as a line; the charcoal is black, not the paper's hue)
     out    = mix(frame, sheet, strength)
 
 With h uniform, mean(h^p) = 1 / (p + 1) = d: the deposit keeps the drawing's mean tone, while a
@@ -25,9 +26,11 @@ is even. strength 0 returns the frame as it came (a Mix at factor 0), bit for bi
 from __future__ import annotations
 
 from .graph import Graph
+from .settings_table import PAPER, socket_options
 
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
+CONSTRUCTION_IMAGE_NODE = "Construction Lines"  # frame-sized, drawn by the add-on (textures/construction.py)
 LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretches
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
@@ -192,6 +195,20 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     return caught(g, line, tooth_height, share, "Line")
 
 
+def build_construction(g: Graph, tooth_height, on_frame):
+    """The construction lines' darkness: the add-on's frame-sized image of them (drawn at full
+    weight) times `Construction`, laid on the tooth as the contour's line is (a heavier line
+    breaks more), so they are charcoal on the paper, not lines over it."""
+    weight = g.input("Construction", description="Darkness of the construction lines (0: none)",
+                     **socket_options(PAPER, "Construction"))
+    drawn = g.add("CompositorNodeRGBToBW", "Construction Grey", Image=g.add(
+        "CompositorNodeImage", CONSTRUCTION_IMAGE_NODE, label="Construction lines (frame, drawn by the add-on)")["Image"])
+    on_frame_lines = g.math("ADD", on_frame, drawn["Val"], name="Construction On Frame")
+    line = clamp01(g, g.math("MULTIPLY", on_frame_lines, weight, name="Construction Weighted"), "Construction Line")
+    share = g.math("MULTIPLY_ADD", line, LINE_TOOTH_DARK, LINE_TOOTH, name="Construction Tooth Share")
+    return caught(g, line, tooth_height, share, "Construction")
+
+
 def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = False):
     """The sheet's nodes in `g` after the relief (with `edges`, the contour): the frame output."""
     tooth = g.input("Tooth", default=0.6, min=0.0, max=1.0, description="How much of the charcoal the tooth catches")
@@ -254,6 +271,8 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
         line = build_edges(g, height, tooth, on_frame, slow)
         lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
                            name="Drawn Lightness")
+    lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, build_construction(g, height, on_frame),
+                                                     name="Construction Lightness"), name="Blocked-In Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")
     # Charcoal is a black pigment on the paper, not a tint of it: the denser it lies, the less of
     # the paper's hue is left (multiplied through, the darks of toned paper read as "blue-black",

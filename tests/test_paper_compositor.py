@@ -34,7 +34,8 @@ def test_white_background_becomes_paper_within_its_depth(drawing, tmp_path):
 
     scene, _ = drawing
     plain = render(tmp_path, "plain", scene)
-    api.add_paper(scene, depth=0.25, edges=False)  # the sheet alone (the contour has its own tests)
+    # The sheet alone (the contour and the construction lines have their own tests).
+    api.add_paper(scene, depth=0.25, edges=False, construction=0.0)
     papered = render(tmp_path, "papered", scene)
     background = background_mask(SIZE, ORTHO)
     assert plain[background].min() == 1.0 and plain[background].max() == 1.0  # flat white
@@ -53,7 +54,7 @@ def test_paper_stays_fixed_on_the_frame_when_the_model_moves_or_the_camera_zooms
     from charcoal.charcoal_addon import api
 
     scene, sphere = drawing
-    api.add_paper(scene, edges=False)  # the sheet alone: a contour moves with the model
+    api.add_paper(scene, edges=False, construction=0.0)  # the sheet alone: a contour and the lines move with the model
     first = render(tmp_path, "first", scene)
     shift = 8  # pixels
     sphere.location.x += shift * ORTHO / SIZE

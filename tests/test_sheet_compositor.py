@@ -264,7 +264,7 @@ def test_the_shadow_sides_contour_is_lost_in_stretches(bpy_module, tmp_path):
     sun.rotation_euler = sun_rotation_towards((-1.0, 0.0, 0.35))
     bpy_module.context.view_layer.update()
     api.apply(balls, preset="lightly_shaded", light="sun", sun=sun.name)
-    api.add_paper(scene, edges=False)
+    api.add_paper(scene, edges=False, construction=0.0)  # the contour alone: the lines darken the ring as well
     without = render(tmp_path, "no_edges", scene)
     api.add_paper(scene, edges=True)
     line = without - render(tmp_path, "edges", scene)

@@ -24,7 +24,7 @@ MADE_COMPOSITOR_KEY = "charcoal_made_compositor"  # on scenes: the paper brought
 VIEW_FIELDS = ("view_transform", "look", "exposure", "gamma")
 # Made by Charcoal: materials with this key, groups with VERSION_KEY, images with these keys.
 MATERIAL_KEY = "charcoal_settings"
-IMAGE_KEYS = ("charcoal_texture", "charcoal_tile")
+IMAGE_KEYS = ("charcoal_texture", "charcoal_tile", "charcoal_construction")
 
 
 def _is_charcoal(material) -> bool:

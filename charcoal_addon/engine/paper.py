@@ -15,7 +15,7 @@ from pathlib import Path
 import bpy
 
 from ...node_groups.paper_compositor import PAPER_IMAGE_NODE, PAPER_NODE, PaperSettings, paper_spec
-from . import compat, images
+from . import compat, construction, images
 from .camera import frame_size
 from .messages import CharcoalError
 from .node_builder import ensure_group
@@ -70,23 +70,56 @@ def refresh_frame_image(scene) -> None:
             group_image.image = frame
 
 
+def draw_construction(scene, depsgraph=None) -> bool:
+    """Redraw the scene's construction lines if its paper has them and something moved."""
+    settings, node = read_settings(scene), paper_node(scene)
+    return settings is not None and construction.draw(scene, settings, node, depsgraph)
+
+
 @bpy.app.handlers.persistent
 def _render_pre(scene, *_):
     if paper_node(scene) is not None:
-        refresh_frame_image(scene)
+        refresh_frame_image(scene)  # (4.2 only)
+        draw_construction(scene)  # the frame's own lines, each frame of an animation
+
+
+@bpy.app.handlers.persistent
+def _frame_change(scene, depsgraph=None, *_):
+    draw_construction(scene, depsgraph)
+
+
+@bpy.app.handlers.persistent
+def _after_update(scene, depsgraph):
+    # Only a moved camera or object, or a changed mesh, can move the lines; draw() checks the rest.
+    if any(update.is_updated_transform or update.is_updated_geometry for update in depsgraph.updates):
+        draw_construction(scene, depsgraph)
+
+
+@bpy.app.handlers.persistent
+def _before_save(*_):
+    construction.pack()
+
+
+HANDLERS = (("render_pre", _render_pre), ("frame_change_post", _frame_change), ("depsgraph_update_post", _after_update),
+            ("save_pre", _before_save))
 
 
 def ensure_handler() -> None:
-    if not compat.pick(compat.WRAP_TILES_PAST_IMAGE) and _render_pre not in bpy.app.handlers.render_pre:
-        bpy.app.handlers.render_pre.append(_render_pre)
-        # A Python handler still registered when the bpy module shuts down crashes 4.2 at exit
-        # (scripts and the `charcoal` command); atexit runs first (last in, first out).
-        atexit.register(remove_handler)
+    """The paper's handlers: 4.2's frame-sized paper, and the construction lines."""
+    for kind, handler in HANDLERS:
+        if handler not in getattr(bpy.app.handlers, kind):
+            getattr(bpy.app.handlers, kind).append(handler)
+    # A Python handler still registered when the bpy module shuts down crashes 4.2 at exit
+    # (scripts and the `charcoal` command); atexit runs first (last in, first out). Once,
+    # however often the paper is added.
+    atexit.unregister(remove_handler)
+    atexit.register(remove_handler)
 
 
 def remove_handler() -> None:
-    while _render_pre in bpy.app.handlers.render_pre:
-        bpy.app.handlers.render_pre.remove(_render_pre)
+    for kind, handler in HANDLERS:
+        while handler in getattr(bpy.app.handlers, kind):
+            getattr(bpy.app.handlers, kind).remove(handler)
 
 
 def add(scene, settings: PaperSettings):
@@ -118,7 +151,8 @@ def add(scene, settings: PaperSettings):
                 group.nodes[image_node].image = image
     else:
         refresh_frame_image(scene)
-        ensure_handler()
+    construction.draw(scene, settings, node, force=True)
+    ensure_handler()
     show_in_viewports()
     return node
 
@@ -151,6 +185,7 @@ def remove(scene) -> bool:
     if SETTINGS_KEY in scene:
         del scene[SETTINGS_KEY]
     remove_made_aovs(scene)
+    construction.forget(scene)
     return True
 
 

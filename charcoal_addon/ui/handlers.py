@@ -1,12 +1,13 @@
-"""The persistent load handler: upgrades materials of older versions and repairs charcoal
-textures whose image lost its data."""
+"""The persistent load handler: upgrades materials of older versions, repairs charcoal
+textures whose image lost its data, and lets a saved paper's construction lines follow the
+camera again."""
 
 from __future__ import annotations
 
 import bpy
 
 from ...node_groups.charcoal_material import IMAGE_NODE, STROKE_IMAGE_NODES
-from ..engine import images, material as charcoal_material
+from ..engine import images, material as charcoal_material, paper as charcoal_paper
 
 
 @bpy.app.handlers.persistent
@@ -26,6 +27,9 @@ def after_load(*_):
             image = node.image
             if image is None or not (image.packed_file or image.has_data or images.file_ok(image)):
                 node.image = images.load_texture(settings.texture_spec())
+    # A file with the paper: its construction lines follow the camera again from now on.
+    if any(charcoal_paper.read_settings(scene) for scene in bpy.data.scenes):
+        charcoal_paper.ensure_handler()
 
 
 def register():

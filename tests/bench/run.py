@@ -299,6 +299,51 @@ def bench_paper(repeat=5) -> list[dict]:
              "baseline_seconds": alone, "ratio": edges / alone, "aim": "<= 1.25"}]
 
 
+def bench_construction(repeat=5) -> list[dict]:
+    """The construction lines: redrawing them after a camera move (project the figures' hull
+    samples, draw the lines, upload the frame-sized image), on the bunny at 1920 x 1080, against
+    a steady render of the same frame; the first draw samples the mesh's hull (once per mesh
+    change). And the sheet's compositing with the lines against the sheet without them."""
+    import bpy
+
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import construction, paper
+
+    if not have_bunny("the construction rows"):
+        return []
+    scene, objects, sun, triangles = _bench_scene("bunny")
+    scene.render.resolution_x, scene.render.resolution_y = 1920, 1080
+    api.apply(objects, light="sun", sun=sun.name)
+    construction._hulls.clear()
+    start = time.perf_counter()
+    api.add_paper(scene)  # draws them: the hull sample is taken here
+    first = time.perf_counter() - start
+    nudge = [0.0]
+
+    def redraw():
+        nudge[0] = -nudge[0] or 1e-4  # a camera move (a real one: the state check sees it)
+        scene.camera.location.x += nudge[0]
+        assert paper.draw_construction(scene)
+
+    redrawn = best_of(redraw, repeat=repeat)
+    times = {"with": [], "without": []}
+    for round_ in range(3):
+        for state in times:
+            api.add_paper(scene, construction=0.35 if state == "with" else 0.0)
+            start = time.perf_counter()
+            bpy.ops.render.render(write_still=False)
+            if round_:
+                times[state].append(time.perf_counter() - start)
+    with_lines, without = min(times["with"]), min(times["without"])
+    mesh = f"bunny {triangles // 1000}k tris"
+    return [{"name": f"construction lines: redraw after a camera move, {mesh}, 1920x1080", "seconds": redrawn,
+             "baseline": "render + sheet, no lines", "baseline_seconds": without, "ratio": redrawn / without},
+            {"name": f"construction lines: first draw (hull sample), {mesh}", "seconds": first,
+             "aim": "once per mesh change"},
+            {"name": "render + sheet + lines, 1920x1080", "seconds": with_lines, "baseline": "render + sheet, no lines",
+             "baseline_seconds": without, "ratio": with_lines / without}]
+
+
 def _read_png(path) -> np.ndarray:
     import bpy
 
@@ -443,7 +488,7 @@ def main(argv=None) -> int:
     os.environ.setdefault("BLENDER_USER_RESOURCES", tempfile.mkdtemp(prefix="charcoal-bench-"))
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--out", default="out/bench.json")
-    kinds = ["textures", "material", "simplify", "coherence", "paper", "temporal"]
+    kinds = ["textures", "material", "simplify", "coherence", "paper", "construction", "temporal"]
     parser.add_argument("--only", choices=kinds, action="append")
     args = parser.parse_args(argv)
     only = set(args.only or kinds)
@@ -456,6 +501,8 @@ def main(argv=None) -> int:
         rows += bench_coherence()
     if "paper" in only:
         rows += bench_paper()
+    if "construction" in only:
+        rows += bench_construction()
     temporal = bench_temporal() if "temporal" in only else []
     print_table(rows)
     for r in temporal:

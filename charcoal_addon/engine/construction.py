@@ -1,0 +1,129 @@
+"""The construction lines on the frame: each figure's envelope, drawn into the image that the
+paper group's "Construction Lines" node lays on the tooth.
+
+Each figure's mesh is sampled once (the extreme points of its convex hull, cached until its
+geometry changes), carried to the frame through the scene's camera, and handed to
+textures.construction.block_in. paper.py calls `draw` when the paper is added and from its
+handlers (before every render, on frame changes, when the camera or a figure moves); only
+if something that decides the lines changed is anything redrawn: a still scene costs a
+comparison.
+"""
+
+from __future__ import annotations
+
+import zlib
+
+import bpy
+import numpy as np
+
+from ...node_groups.sheet_compositor import CONSTRUCTION_IMAGE_NODE
+from ...textures.construction import block_in, hull_sample
+from . import ground, originals
+from .camera import frame_size
+
+IMAGE_NAME = "Charcoal Construction Lines"
+IMAGE_KEY = "charcoal_construction"  # on the image: what drew it (originals.purge removes it with the paper)
+_hulls = {}  # object name -> (geometry key, object-space hull sample)
+_drawn = {}  # scene name -> what the lines were last drawn from
+
+
+def _figures(scene) -> list:
+    return sorted((o for o in scene.objects if originals.uses_charcoal(o) and not ground.is_ground(o)
+                   and not o.hide_render), key=lambda o: o.name)
+
+
+def _hull(obj, depsgraph) -> np.ndarray:
+    """The object's hull sample in its own coordinates (of the evaluated mesh: modifiers count)."""
+    mesh = obj.evaluated_get(depsgraph).data
+    count = len(mesh.vertices)
+    points = np.empty(count * 3, dtype=np.float64)
+    mesh.vertices.foreach_get("co", points)
+    points = points.reshape(count, 3)
+    key = (count, float(points[:: max(1, count // 4096)].sum()) if count else 0.0)
+    cached = _hulls.get(obj.name)
+    if cached is None or cached[0] != key:
+        cached = _hulls[obj.name] = (key, hull_sample(points))
+    return cached[1]
+
+
+def _on_frame(scene, depsgraph, points, matrix_world, size) -> np.ndarray:
+    """World points of an object (its hull sample and matrix) in frame pixels (x right, y down);
+    those behind the camera left out."""
+    width, height = size
+    camera = scene.camera
+    projection = camera.calc_matrix_camera(depsgraph, x=int(width), y=int(height),
+                                           scale_x=scene.render.pixel_aspect_x, scale_y=scene.render.pixel_aspect_y)
+    to_clip = np.array(projection @ camera.matrix_world.inverted() @ matrix_world)
+    clip = np.c_[points, np.ones(len(points))] @ to_clip.T
+    ahead = clip[:, 3] > 1e-6
+    ndc = clip[ahead, :2] / clip[ahead, 3:4]
+    return np.stack([(ndc[:, 0] + 1.0) * 0.5 * width, (1.0 - ndc[:, 1]) * 0.5 * height], axis=1)
+
+
+def _image(width: int, height: int):
+    image = bpy.data.images.get(IMAGE_NAME)
+    if image is not None and tuple(image.size) != (width, height):
+        bpy.data.images.remove(image)
+        image = None
+    if image is None:
+        image = bpy.data.images.new(IMAGE_NAME, width, height, alpha=False, float_buffer=False)
+        image.colorspace_settings.name = "Non-Color"  # darkness, not a colour
+        image[IMAGE_KEY] = True
+    return image
+
+
+def _camera_state(camera) -> tuple:
+    data = camera.data
+    return (tuple(map(tuple, camera.matrix_world)), data.type, data.lens, data.ortho_scale, data.sensor_width,
+            data.sensor_height, data.sensor_fit, data.shift_x, data.shift_y)
+
+
+def draw(scene, settings, node, depsgraph=None, force: bool = False) -> bool:
+    """Draw the scene's construction lines (its PaperSettings) into the image of the paper's
+    group `node`; False where the group has no such image node, or nothing changed since the
+    last time and not `force`."""
+    if node is None or node.node_tree is None or CONSTRUCTION_IMAGE_NODE not in node.node_tree.nodes:
+        return False
+    width, height = (max(2, int(side)) for side in frame_size(scene))
+    camera = scene.camera
+    figures = _figures(scene) if settings.construction > 0.0 and camera is not None else []
+    if depsgraph is None:
+        depsgraph = bpy.context.evaluated_depsgraph_get()
+    # What decides the lines: without a change there, redrawing would only cost time.
+    state = (width, height, scene.render.pixel_aspect_x, scene.render.pixel_aspect_y, settings.sheet_seed,
+             _camera_state(camera) if figures else None,
+             tuple((o.name, tuple(map(tuple, o.matrix_world)), len(o.evaluated_get(depsgraph).data.vertices))
+                   for o in figures))
+    if not force and _drawn.get(scene.name) == state and bpy.data.images.get(IMAGE_NAME) is not None:
+        return False
+    outlines = [_on_frame(scene, depsgraph, _hull(o, depsgraph), o.matrix_world, (width, height)) for o in figures]
+    keys = [zlib.crc32(o.name.encode("utf-8")) & 0x7FFFFFFF for o in figures]
+    # Drawn at full weight: the group's Construction socket sets how dark they are.
+    darkness = block_in(outlines, width, height, seed=settings.sheet_seed, weight=1.0, keys=keys)
+    image = _image(width, height)
+    pixels = np.empty((height, width, 4), dtype=np.float32)
+    pixels[..., :3] = darkness[::-1, :, None]  # Blender's rows run bottom to top
+    pixels[..., 3] = 1.0
+    image.pixels.foreach_set(pixels.ravel())
+    image.update()
+    group_image = node.node_tree.nodes[CONSTRUCTION_IMAGE_NODE]
+    if group_image.image != image:
+        group_image.image = image
+    _drawn[scene.name] = state
+    return True
+
+
+def forget(scene) -> None:
+    """The paper taken off: its lines go with it."""
+    _drawn.pop(scene.name, None)
+    image = bpy.data.images.get(IMAGE_NAME)
+    if image is not None and image.get(IMAGE_KEY) and image.users == 0:
+        bpy.data.images.remove(image)
+
+
+def pack() -> None:
+    """Keep the lines in a saved file (generated pixels are not saved unless packed): a render
+    farm's worker may lack the add-on."""
+    image = bpy.data.images.get(IMAGE_NAME)
+    if image is not None and image.get(IMAGE_KEY):
+        image.pack()

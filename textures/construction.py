@@ -1,0 +1,241 @@
+"""Construction lines: the straight lines an artist blocks each figure in with, left faint.
+
+Before the tone goes in, a draughtsman sets each object's extent and tilt with a few long
+straight lines touching it: an envelope of five to eight sides, each line drawn past the
+corners where it meets the next. Most of it is later covered or rubbed out; in the light
+passages and around the figure it stays, faint. Side by side with the same drawing without
+them, two viewers chose the drawing with them in 14 of 16 pairs (2 undecided, none against;
+session 17: "light, straight guide lines, the kind an artist sketches first to set proportions
+and angles").
+
+Here each line is a support line of the figure's outline on the frame (the convex hull of its
+projected points, n . p = max over the points), at directions spread round the circle from an
+angle of the figure's own; consecutive lines meet at the envelope's corners, and each is drawn
+from corner to corner and a random share further (`overshoot`), in two light passes a pixel
+or so apart that fade in and out along it, slightly bowed as a long stroke of the arm is.
+The lines are splatted along their length (cost grows with their length, not with the frame),
+so they can be redrawn whenever the camera moves.
+
+Pure numpy: the add-on projects each figure's points and hands them here
+(charcoal_addon/engine/construction.py); the sheet lays the darkness on the tooth like the
+contour's line.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import validate
+
+__all__ = ["hull_sample", "block_in", "check_block_in"]
+
+HULL_DIRECTIONS = 512  # directions whose extreme points sample a mesh's convex hull
+MIN_EXTENT = 12.0  # pixels: a figure smaller than this on the frame gets no lines
+PASSES = ((0.0, 1.0), (1.1, 0.6))  # (offset across the line in pixels, share of its weight)
+STEP = 0.5  # pixels between splats along a line
+GROUPED = 0.25  # figures whose boxes on the frame share this much of the smaller one are blocked in as one
+MOST_STRANDS = 3  # a line is 1 to this many strands wide, STRAND_SPACING apart (pixels)
+STRAND_SPACING = 0.8
+
+
+def hull_sample(points, directions: int = HULL_DIRECTIONS) -> np.ndarray:
+    """The points of a 3D set that are extreme along `directions` directions spread over the
+    sphere: vertices of its convex hull, so from any view their outline is the set's (to within
+    the spacing of the directions). A mesh of a million vertices becomes a few hundred points
+    that are cheap to project each time the camera moves."""
+    points = np.asarray(points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise ValueError(f"points must be an (N, 3) array, got shape {points.shape}")
+    if len(points) == 0:
+        return points.reshape(0, 3)
+    directions = validate.number("directions", directions, 4, 65536, integer=True)
+    # A Fibonacci sphere: even directions without a seed.
+    k = np.arange(directions) + 0.5
+    z = 1.0 - 2.0 * k / directions
+    ring = np.sqrt(np.maximum(0.0, 1.0 - z * z))
+    turn = math.pi * (3.0 - math.sqrt(5.0)) * k
+    towards = np.stack([ring * np.cos(turn), ring * np.sin(turn), z], axis=1)
+    extreme = np.unique(np.argmax(points @ towards.T, axis=0))
+    return points[extreme]
+
+
+def check_block_in(width, height, seed, weight, overshoot, sides) -> tuple:
+    width, height = validate.size("width", width), validate.size("height", height)
+    if (not isinstance(sides, tuple) or len(sides) != 2
+            or not all(isinstance(s, int) and not isinstance(s, bool) for s in sides) or not 3 <= sides[0] <= sides[1] <= 16):
+        raise ValueError(f"sides must be (fewest, most) whole numbers with 3 <= fewest <= most <= 16, got {sides!r}")
+    return (width, height, validate.seed(seed), validate.number("weight", weight, 0.0, 1.0),
+            validate.number("overshoot", overshoot, 0.0, 2.0), sides)
+
+
+def _outline(points) -> np.ndarray:
+    points = np.asarray(points, dtype=np.float64)
+    if points.ndim != 2 or points.shape[1] != 2:
+        raise ValueError(f"each figure must be an (N, 2) array of frame pixels, got shape {points.shape}")
+    return points[np.isfinite(points).all(axis=1)]
+
+
+def _corner(normal_a, c_a, normal_b, c_b):
+    """Where the lines n_a . p = c_a and n_b . p = c_b meet (None if nearly parallel)."""
+    det = normal_a[0] * normal_b[1] - normal_a[1] * normal_b[0]
+    if abs(det) < 1e-6:
+        return None
+    return np.array([(c_a * normal_b[1] - c_b * normal_a[1]) / det, (normal_a[0] * c_b - normal_b[0] * c_a) / det])
+
+
+def _envelope(points, rng, sides) -> list:
+    """The (start, end) of each side of the figure's envelope, corner to corner."""
+    count = int(rng.integers(sides[0], sides[1] + 1))
+    # Spread round the circle from the figure's own angle, each a little off the even spacing.
+    angles = rng.uniform(0.0, 2.0 * math.pi) + np.arange(count) * 2.0 * math.pi / count
+    angles = angles + rng.normal(0.0, 0.35 * math.pi / count, count)
+    normals = np.stack([np.cos(angles), np.sin(angles)], axis=1)
+    support = (points @ normals.T).max(axis=0)
+    segments = []
+    for i in range(count):
+        before, after = (i - 1) % count, (i + 1) % count
+        start = _corner(normals[before], support[before], normals[i], support[i])
+        end = _corner(normals[i], support[i], normals[after], support[after])
+        if start is not None and end is not None:
+            segments.append((start, end))
+    return segments
+
+
+def _boxes_overlap(a, b) -> bool:
+    """Whether two figures' boxes on the frame overlap by GROUPED or more of the smaller one."""
+    low, high = np.maximum(a[0], b[0]), np.minimum(a[1], b[1])
+    shared = np.prod(np.maximum(high - low, 0.0))
+    smaller = min(np.prod(a[1] - a[0]), np.prod(b[1] - b[0]))
+    return smaller > 0.0 and shared >= GROUPED * smaller
+
+
+def _grouped(outlines, keys) -> list:
+    """(key, points) per group of figures that overlap on the frame: an artist blocks in eggs
+    in a bowl, or a jar before a bottle, as one mass (each its own envelope crossed the others'
+    light passages with a web of lines). A group's key is its smallest figure key."""
+    boxes = [(p.min(axis=0), p.max(axis=0)) if len(p) else None for p in outlines]
+    parent = list(range(len(outlines)))
+
+    def root(i):
+        while parent[i] != i:
+            parent[i] = parent[parent[i]]
+            i = parent[i]
+        return i
+
+    for i in range(len(outlines)):
+        for j in range(i):
+            if boxes[i] is not None and boxes[j] is not None and _boxes_overlap(boxes[i], boxes[j]):
+                parent[root(i)] = root(j)
+    groups = {}
+    for i, points in enumerate(outlines):
+        groups.setdefault(root(i), []).append(i)
+    return [(min(keys[i] for i in members), np.concatenate([outlines[i] for i in members]))
+            for members in groups.values()]
+
+
+def _splat(image, xs, ys, values) -> None:
+    """Add `values` at the sub-pixel points (xs, ys), shared bilinearly between four pixels."""
+    height, width = image.shape
+    x0, y0 = np.floor(xs).astype(np.int64), np.floor(ys).astype(np.int64)
+    fx, fy = xs - x0, ys - y0
+    for dx, dy, share in ((0, 0, (1 - fx) * (1 - fy)), (1, 0, fx * (1 - fy)), (0, 1, (1 - fx) * fy), (1, 1, fx * fy)):
+        x, y = x0 + dx, y0 + dy
+        inside = (x >= 0) & (x < width) & (y >= 0) & (y < height)
+        np.add.at(image, (y[inside], x[inside]), (values * share)[inside])
+
+
+def _clip(first, last, shape):
+    """The part of the segment first..last inside the frame (a pixel's margin), and where it
+    starts and ends along the whole segment (0..1); None if none of it is (Liang-Barsky)."""
+    height, width = shape
+    delta = last - first
+    low, high = 0.0, 1.0
+    for p, q in ((-delta[0], first[0] + 1.0), (delta[0], width + 1.0 - first[0]),
+                 (-delta[1], first[1] + 1.0), (delta[1], height + 1.0 - first[1])):
+        if abs(p) < 1e-12:
+            if q < 0:
+                return None
+            continue
+        r = q / p
+        if p < 0:
+            low = max(low, r)
+        else:
+            high = min(high, r)
+    if low >= high:
+        return None
+    return first + delta * low, first + delta * high, low, high
+
+
+def _draw(passes, start, end, rng, weight, overshoot) -> None:
+    """One side: corner to corner, a random share of `overshoot` past each, one stroke into
+    each of the `passes` buffers."""
+    along = end - start
+    length = float(np.hypot(*along))
+    if length < 1.0:
+        return
+    unit = along / length
+    across = np.array([-unit[1], unit[0]])
+    first = start - unit * length * overshoot * rng.uniform(0.25, 1.0)
+    last = end + unit * length * overshoot * rng.uniform(0.25, 1.0)
+    clipped = _clip(first, last, passes[0].shape)
+    if clipped is None:
+        return
+    first, last, s_from, s_to = clipped
+    span = float(np.hypot(*(last - first)))
+    if span < 1.0:
+        return
+    # s: where along the whole line (0 at its first end, 1 at its last), for the part on the frame.
+    s = np.linspace(s_from, s_to, max(2, int(span / STEP)))
+    whole = length * (1.0 + 2.0 * overshoot)  # about the whole line's length, for its fades
+    # Fades in and out along the line (a slow wave of random phase), and lighter at both ends,
+    # where the stick touches down and lifts off.
+    phase, waves = rng.uniform(0.0, 2.0 * math.pi), rng.uniform(0.7, 2.2)
+    pressure = np.clip(0.6 + 0.5 * np.sin(2.0 * math.pi * waves * s + phase), 0.1, 1.0)
+    ends = np.clip(np.minimum(s, 1.0 - s) * whole / 12.0, 0.0, 1.0)
+    bow = rng.normal(0.0, 0.004) * whole  # pixels at the middle: a long stroke of the arm
+    t = (s - s_from) / max(s_to - s_from, 1e-12)
+    # Not one hairline width: the stick's edge or a little of its side (viewers of the first
+    # lines: "all the same thickness, more like thin pencil than charcoal").
+    strands = int(rng.integers(1, MOST_STRANDS + 1))
+    for image, (offset, share) in zip(passes, PASSES):
+        value = weight * share * pressure * ends * STEP * rng.uniform(0.7, 1.0)
+        side = rng.choice((-1.0, 1.0))
+        for strand in range(strands):
+            shift = (offset + STRAND_SPACING * strand) * side + bow * 4.0 * s * (1.0 - s)
+            points = first[None, :] + (last - first)[None, :] * t[:, None] + across[None, :] * shift[:, None]
+            # Each splat covers about a pixel; STEP apart, a line of weight w adds up to about w.
+            _splat(image, points[:, 0], points[:, 1], value)
+
+
+def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.5, overshoot: float = 0.35,
+             sides: tuple = (5, 8), keys=None) -> np.ndarray:
+    """The darkness (0..1, float32, (height, width), row 0 at the top of the frame) of the
+    construction lines of `figures`: one (N, 2) array of frame pixels (x right, y down) per
+    figure, each figure with its own envelope. `weight` is a line's darkness where it is drawn
+    hardest, `overshoot` how far past a corner it runs at most (a share of its length), `sides`
+    the fewest and most sides of an envelope. `keys`: a whole number per figure that picks its
+    lines (its index if none), so one figure's lines stay put when others come or go. The same
+    figures, keys and seed give the same lines."""
+    width, height, seed, weight, overshoot, sides = check_block_in(width, height, seed, weight, overshoot, sides)
+    passes = [np.zeros((height, width), dtype=np.float64) for _ in PASSES]
+    if weight == 0.0:
+        return passes[0].astype(np.float32)
+    figures = list(figures)
+    keys = list(range(len(figures))) if keys is None else [validate.seed(key) for key in keys]
+    if len(keys) != len(figures):
+        raise ValueError(f"keys must give one whole number per figure: {len(keys)} for {len(figures)} figures")
+    for key, points in _grouped([_outline(points) for points in figures], keys):
+        if len(points) < 2 or np.ptp(points, axis=0).max() < MIN_EXTENT:
+            continue
+        rng = np.random.default_rng((seed, key))
+        for start, end in _envelope(points, rng, sides):
+            _draw(passes, start, end, rng, weight, overshoot)
+    # Within a pass the splats add up (a line's own coverage), to `weight` at most where two of
+    # its lines cross; the passes lie over each other as charcoal does, each darkening what the
+    # other left, so the darkness stays below 1.
+    light = np.ones((height, width), dtype=np.float64)
+    for image in passes:
+        light *= 1.0 - np.clip(image, 0.0, weight)
+    return (1.0 - light).astype(np.float32)
