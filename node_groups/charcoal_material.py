@@ -75,9 +75,12 @@ WALL_FAR_FROM, WALL_FAR_SPAN, WALL_FAR_RAG = 0.4, 0.45, 0.25
 # Near the horizon the far ground is foreshortened into a few rows, and so is that fade: under a
 # nearly level camera the hatching still stopped "in a razor-straight horizontal edge". So it
 # also thins out by how low the camera's ray runs over the ground there (the sine of its angle,
-# the Incoming vector's height): from WALL_LOW_FROM to paper at WALL_LOW_TO, about 3.5 degrees
-# of the picture, whatever the foreshortening.
-WALL_LOW_FROM, WALL_LOW_TO = 0.09, 0.03
+# the Incoming vector's height): from WALL_LOW_FROM to paper at WALL_LOW_TO, about 4.6 degrees
+# of the picture, whatever the foreshortening, each stroke of the jitter's gone up to WALL_LOW_RAG
+# of that sooner. (From 0.09, and not ragged, the fade was still a 30-pixel band ending in a
+# straight line, "a sharp horizontal top edge, like a mask" to a viewer in four drawings of
+# eight; session 17.)
+WALL_LOW_FROM, WALL_LOW_TO, WALL_LOW_RAG = 0.11, 0.03, 0.8
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -257,8 +260,9 @@ def _before_the_ground_ends(g: Graph, wobble, incoming):
     far = g.clamp(g.math("MULTIPLY_ADD", edge, 1.0 / WALL_FAR_SPAN, -WALL_FAR_FROM / WALL_FAR_SPAN,
                          name="Wall Far Fades"), name="Wall Far Faded")
     low = g.add("ShaderNodeSeparateXYZ", "Ray Over Ground", Vector=incoming)["Z"]
-    low = g.clamp(g.math("MULTIPLY_ADD", low, -1.0 / (WALL_LOW_FROM - WALL_LOW_TO),
-                         WALL_LOW_FROM / (WALL_LOW_FROM - WALL_LOW_TO), name="Wall Low Fades"), name="Wall Low Faded")
+    low = g.math("MULTIPLY_ADD", low, -1.0 / (WALL_LOW_FROM - WALL_LOW_TO),
+                 WALL_LOW_FROM / (WALL_LOW_FROM - WALL_LOW_TO), name="Wall Low Fades")
+    low = g.clamp(g.math("MULTIPLY_ADD", wobble, WALL_LOW_RAG, low, name="Wall Low Ragged"), name="Wall Low Faded")
     return g.math("MAXIMUM", far, low, name="Wall Far Or Low")
 
 

@@ -31,6 +31,7 @@ from .settings_table import PAPER, socket_options
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
 CONSTRUCTION_IMAGE_NODE = "Construction Lines"  # frame-sized, drawn by the add-on (textures/construction.py)
+ON_FIGURE = 0.3  # the share of a construction line's darkness left where it crosses a figure
 LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretches
 FOUND_BELOW = 0.1  # N.L under which a contour is fully found (the shadow side)
 # Chalk: how much the tooth catches, how opaque it is at most, and the most asked of the tooth
@@ -110,7 +111,9 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     three light passes offset by a pixel or two and faded in and out by a slow noise, then
     caught by the tooth, the more the heavier the line. One Sobel filter and no blur: on a
     software compositor each filter or blur costs more than all the Math nodes together.
-    wobble: the slow noises' channels (the sheet's own tile, already on the frame)."""
+    wobble: the slow noises' channels (the sheet's own tile, already on the frame). Returns the
+    line's darkness and where a figure is (1, from the same pass; 0 on the background and a
+    ground)."""
     weight = g.input("Edges", default=0.0, min=0.0, max=1.0, description="Contour weight (0: no contour)")
     geometry = g.input("Contour Geometry", "COLOR", default=(0.0, 0.0, 0.0, 1.0),
                        description="The charcoal_contour AOV: view normal x, y and 1 / depth")
@@ -192,18 +195,24 @@ def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
     # A line is the stick's edge dragged over the paper: part of it lands on the tooth, the more
     # the heavier the line.
     share = g.math("MULTIPLY_ADD", line, LINE_TOOTH_DARK, LINE_TOOTH, name="Line Tooth Share")
-    return caught(g, line, tooth_height, share, "Line")
+    return caught(g, line, tooth_height, share, "Line"), on_figure
 
 
-def build_construction(g: Graph, tooth_height, on_frame):
+def build_construction(g: Graph, tooth_height, on_frame, on_figure=None):
     """The construction lines' darkness: the add-on's frame-sized image of them (drawn at full
     weight) times `Construction`, laid on the tooth as the contour's line is (a heavier line
-    breaks more), so they are charcoal on the paper, not lines over it."""
+    breaks more), so they are charcoal on the paper, not lines over it. Where a figure is (with
+    the contour's pass: `on_figure`), only ON_FIGURE of it: an artist's block-in is covered by
+    the tone or rubbed out inside the form (drawn across the objects, a viewer named them "cut
+    straight through solid objects", session 17)."""
     weight = g.input("Construction", description="Darkness of the construction lines (0: none)",
                      **socket_options(PAPER, "Construction"))
     drawn = g.add("CompositorNodeRGBToBW", "Construction Grey", Image=g.add(
         "CompositorNodeImage", CONSTRUCTION_IMAGE_NODE, label="Construction lines (frame, drawn by the add-on)")["Image"])
     on_frame_lines = g.math("ADD", on_frame, drawn["Val"], name="Construction On Frame")
+    if on_figure is not None:
+        weight = g.math("MULTIPLY", weight, g.math("MULTIPLY_ADD", on_figure, ON_FIGURE - 1.0, 1.0,
+                                                   name="Construction Off Figures"), name="Construction Here")
     line = clamp01(g, g.math("MULTIPLY", on_frame_lines, weight, name="Construction Weighted"), "Construction Line")
     share = g.math("MULTIPLY_ADD", line, LINE_TOOTH_DARK, LINE_TOOTH, name="Construction Tooth Share")
     return caught(g, line, tooth_height, share, "Construction")
@@ -267,11 +276,12 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
     folded = g.math("ABSOLUTE", g.math("MULTIPLY_ADD", uneven, 2.0, -1.0, name="Uneven Centred"), name="Uneven Folded")
     bump = g.math("MULTIPLY", bump, g.math("MULTIPLY_ADD", folded, -UNEVEN_LIGHT, 1.0, name="Sheet Light"),
                   name="Uneven Bump")
+    on_figure = None
     if edges:
-        line = build_edges(g, height, tooth, on_frame, slow)
+        line, on_figure = build_edges(g, height, tooth, on_frame, slow)
         lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, line, name="Line Lightness"),
                            name="Drawn Lightness")
-    lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, build_construction(g, height, on_frame),
+    lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, build_construction(g, height, on_frame, on_figure),
                                                      name="Construction Lightness"), name="Blocked-In Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")
     # Charcoal is a black pigment on the paper, not a tint of it: the denser it lies, the less of

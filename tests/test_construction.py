@@ -57,7 +57,7 @@ def test_no_line_crosses_the_whole_frame():
     for seed in range(10):
         ys, xs = np.nonzero(block_in([thin], size, size, seed=seed) > 0.05)
         farthest = max(farthest, np.hypot(xs - 1000.0, ys - 1000.0).max())
-    assert 150.0 < farthest < 300.0
+    assert 110.0 < farthest < 300.0  # past its ends (100 px from its middle), not far past
 
 
 def test_the_same_figures_and_seed_give_the_same_lines():

@@ -133,3 +133,31 @@ def test_a_render_draws_the_lines_of_its_own_camera(bpy_module, tmp_path):
     columns = np.nonzero((after > 0.3).any(axis=0))[0]
     assert columns.mean() < SIZE / 2 - 10  # the sphere is now left of the frame's middle
     assert (drawn[after > 0.3] < 0.9).mean() > 0.5
+
+
+def test_lines_are_faint_where_they_cross_a_figure(bpy_module, tmp_path):
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine.construction import IMAGE_NAME
+    from charcoal.node_groups.sheet_compositor import ON_FIGURE
+    from scenes import sphere_normal_dot_view
+
+    scene, _ = _figure_scene(bpy_module)
+    api.add_paper(scene, construction=0.0)
+    without = render(tmp_path, "without", scene)
+    api.add_paper(scene, construction=0.6)
+    # A band of line across the sphere and the paper beside it (nothing moves, so a render
+    # does not redraw the image).
+    image = bpy_module.data.images[IMAGE_NAME]
+    band = np.zeros((SIZE, SIZE, 4), dtype=np.float32)
+    band[..., 3] = 1.0
+    band[:, 60:68, :3] = 1.0
+    image.pixels.foreach_set(band.ravel())
+    image.update()
+    drawn = render(tmp_path, "band", scene)
+    _, radius = sphere_normal_dot_view(SIZE, ORTHO)
+    in_band = np.zeros((SIZE, SIZE), dtype=bool)
+    in_band[:, 61:67] = True
+    relative = 1.0 - drawn / np.maximum(without, 1e-3)  # the line's share of what was there
+    on, off = relative[in_band & (radius < 0.9)].mean(), relative[in_band & (radius > 1.2)].mean()
+    assert off > 0.4
+    assert on / off == pytest.approx(ON_FIGURE, abs=0.12)

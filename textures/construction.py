@@ -38,6 +38,7 @@ STEP = 0.5  # pixels between splats along a line
 GROUPED = 0.25  # figures whose boxes on the frame share this much of the smaller one are blocked in as one
 MOST_STRANDS = 3  # a line is 1 to this many strands wide, STRAND_SPACING apart (pixels)
 STRAND_SPACING = 0.8
+WAVER = 0.6  # pixels: how far a line strays from its course, slowly
 
 
 def hull_sample(points, directions: int = HULL_DIRECTIONS) -> np.ndarray:
@@ -196,17 +197,22 @@ def _draw(passes, start, end, rng, weight, overshoot) -> None:
     ends = np.clip(np.minimum(s, 1.0 - s) * whole / 12.0, 0.0, 1.0)
     bow = rng.normal(0.0, 0.004) * whole  # pixels at the middle: a long stroke of the arm
     t = (s - s_from) / max(s_to - s_from, 1e-12)
-    # Not one hairline width: the stick's edge or a little of its side (viewers of the first
-    # lines: "all the same thickness, more like thin pencil than charcoal").
+    # A hand's line wavers a little about its course (a slow wave of a pixel or less).
+    waver = WAVER * np.sin(2.0 * math.pi * s * whole / rng.uniform(40.0, 90.0) + rng.uniform(0.0, 2.0 * math.pi))
+    # Not one hairline width: the stick's edge and some of its side, each strand pressed in its
+    # own places, so the line thickens and thins along its length (viewers of the first lines:
+    # "ruler-straight and the same thin width all along, more like thin pencil than charcoal").
     strands = int(rng.integers(1, MOST_STRANDS + 1))
     for image, (offset, share) in zip(passes, PASSES):
         value = weight * share * pressure * ends * STEP * rng.uniform(0.7, 1.0)
         side = rng.choice((-1.0, 1.0))
         for strand in range(strands):
-            shift = (offset + STRAND_SPACING * strand) * side + bow * 4.0 * s * (1.0 - s)
+            shift = (offset + STRAND_SPACING * strand) * side + bow * 4.0 * s * (1.0 - s) + waver
             points = first[None, :] + (last - first)[None, :] * t[:, None] + across[None, :] * shift[:, None]
+            own = 1.0 if strand == 0 else np.clip(0.5 + 0.8 * np.sin(2.0 * math.pi * rng.uniform(1.0, 4.0) * s
+                                                                       + rng.uniform(0.0, 2.0 * math.pi)), 0.0, 1.0)
             # Each splat covers about a pixel; STEP apart, a line of weight w adds up to about w.
-            _splat(image, points[:, 0], points[:, 1], value)
+            _splat(image, points[:, 0], points[:, 1], value * own)
 
 
 def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.5, overshoot: float = 0.35,

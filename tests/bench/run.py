@@ -318,12 +318,10 @@ def bench_construction(repeat=5) -> list[dict]:
     start = time.perf_counter()
     api.add_paper(scene)  # draws them: the hull sample is taken here
     first = time.perf_counter() - start
-    nudge = [0.0]
+    settings, node = paper.read_settings(scene), paper.paper_node(scene)
 
-    def redraw():
-        nudge[0] = -nudge[0] or 1e-4  # a camera move (a real one: the state check sees it)
-        scene.camera.location.x += nudge[0]
-        assert paper.draw_construction(scene)
+    def redraw():  # what a camera move costs (the handler's state check would let it through)
+        assert construction.draw(scene, settings, node, force=True)
 
     redrawn = best_of(redraw, repeat=repeat)
     times = {"with": [], "without": []}
