@@ -36,9 +36,9 @@ def test_lines_lie_on_the_envelope_and_run_past_its_corners():
     x0, y0, side = 110.0, 70.0, 100.0
     lines = block_in([square(x0, y0, side)], W, H, seed=3, weight=0.8)
     assert lines.dtype == np.float32 and lines.shape == (H, W)
-    # Support lines touch the figure and lie outside it: nothing inside but the second pass's
-    # offset of a pixel or so at the edges.
-    assert inside(lines, x0, y0, side, 4).max() == 0.0
+    # Support lines touch the figure and lie outside it, their strands and second pass further
+    # out: inside, only a line's waver and bow (a pixel or two) reach in.
+    assert inside(lines, x0, y0, side, 3).max() == 0.0
     drawn = lines > 0.1
     ys, xs = np.nonzero(drawn)
     outside_box = (xs < x0 - 8) | (xs > x0 + side + 8) | (ys < y0 - 8) | (ys > y0 + side + 8)
@@ -79,7 +79,7 @@ def test_overlapping_figures_are_blocked_in_as_one():
     big, small = square(80.0, 40.0, 160.0), square(120.0, 80.0, 50.0)
     lines = block_in([big, small], W, H, seed=4)
     # The small one inside the big one's box: no envelope of its own across the big one.
-    assert inside(lines, 80.0, 40.0, 160.0, 4).max() == 0.0
+    assert inside(lines, 80.0, 40.0, 160.0, 3).max() == 0.0
     apart = block_in([square(20.0, 60.0, 60.0), square(200.0, 60.0, 60.0)], W, H, seed=4)
     assert apart[:, :120].max() > 0.1 and apart[:, 170:].max() > 0.1
 

@@ -33,11 +33,12 @@ __all__ = ["hull_sample", "block_in", "check_block_in"]
 
 HULL_DIRECTIONS = 512  # directions whose extreme points sample a mesh's convex hull
 MIN_EXTENT = 12.0  # pixels: a figure smaller than this on the frame gets no lines
-PASSES = ((0.0, 1.0), (1.1, 0.6))  # (offset across the line in pixels, share of its weight)
+PASSES = ((0.0, 1.0), (1.1, 0.6))  # (offset away from the figure in pixels, share of its weight)
 STEP = 0.5  # pixels between splats along a line
 GROUPED = 0.25  # figures whose boxes on the frame share this much of the smaller one are blocked in as one
-MOST_STRANDS = 3  # a line is 1 to this many strands wide, STRAND_SPACING apart (pixels)
-STRAND_SPACING = 0.8
+# A line is FEWEST_STRANDS to MOST_STRANDS strands wide, STRAND_SPACING apart (pixels): at 1 to 3
+# strands 0.8 apart a viewer still saw "ruler-straight hairlines" (session 17).
+FEWEST_STRANDS, MOST_STRANDS, STRAND_SPACING = 2, 4, 0.9
 WAVER = 0.6  # pixels: how far a line strays from its course, slowly
 
 
@@ -87,7 +88,7 @@ def _corner(normal_a, c_a, normal_b, c_b):
 
 
 def _envelope(points, rng, sides) -> list:
-    """The (start, end) of each side of the figure's envelope, corner to corner."""
+    """The (start, end, outward normal) of each side of the figure's envelope, corner to corner."""
     count = int(rng.integers(sides[0], sides[1] + 1))
     # Spread round the circle from the figure's own angle, each a little off the even spacing.
     angles = rng.uniform(0.0, 2.0 * math.pi) + np.arange(count) * 2.0 * math.pi / count
@@ -100,7 +101,7 @@ def _envelope(points, rng, sides) -> list:
         start = _corner(normals[before], support[before], normals[i], support[i])
         end = _corner(normals[i], support[i], normals[after], support[after])
         if start is not None and end is not None:
-            segments.append((start, end))
+            segments.append((start, end, normals[i]))
     return segments
 
 
@@ -169,15 +170,15 @@ def _clip(first, last, shape):
     return first + delta * low, first + delta * high, low, high
 
 
-def _draw(passes, start, end, rng, weight, overshoot) -> None:
+def _draw(passes, start, end, outward, rng, weight, overshoot) -> None:
     """One side: corner to corner, a random share of `overshoot` past each, one stroke into
-    each of the `passes` buffers."""
+    each of the `passes` buffers, its strands and second pass away from the figure (`outward`)."""
     along = end - start
     length = float(np.hypot(*along))
     if length < 1.0:
         return
     unit = along / length
-    across = np.array([-unit[1], unit[0]])
+    across = np.asarray(outward, dtype=np.float64)
     first = start - unit * length * overshoot * rng.uniform(0.25, 1.0)
     last = end + unit * length * overshoot * rng.uniform(0.25, 1.0)
     clipped = _clip(first, last, passes[0].shape)
@@ -202,12 +203,11 @@ def _draw(passes, start, end, rng, weight, overshoot) -> None:
     # Not one hairline width: the stick's edge and some of its side, each strand pressed in its
     # own places, so the line thickens and thins along its length (viewers of the first lines:
     # "ruler-straight and the same thin width all along, more like thin pencil than charcoal").
-    strands = int(rng.integers(1, MOST_STRANDS + 1))
+    strands = int(rng.integers(FEWEST_STRANDS, MOST_STRANDS + 1))
     for image, (offset, share) in zip(passes, PASSES):
         value = weight * share * pressure * ends * STEP * rng.uniform(0.7, 1.0)
-        side = rng.choice((-1.0, 1.0))
         for strand in range(strands):
-            shift = (offset + STRAND_SPACING * strand) * side + bow * 4.0 * s * (1.0 - s) + waver
+            shift = offset + STRAND_SPACING * strand + bow * 4.0 * s * (1.0 - s) + waver
             points = first[None, :] + (last - first)[None, :] * t[:, None] + across[None, :] * shift[:, None]
             own = 1.0 if strand == 0 else np.clip(0.5 + 0.8 * np.sin(2.0 * math.pi * rng.uniform(1.0, 4.0) * s
                                                                        + rng.uniform(0.0, 2.0 * math.pi)), 0.0, 1.0)
@@ -236,8 +236,8 @@ def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.
         if len(points) < 2 or np.ptp(points, axis=0).max() < MIN_EXTENT:
             continue
         rng = np.random.default_rng((seed, key))
-        for start, end in _envelope(points, rng, sides):
-            _draw(passes, start, end, rng, weight, overshoot)
+        for start, end, outward in _envelope(points, rng, sides):
+            _draw(passes, start, end, outward, rng, weight, overshoot)
     # Within a pass the splats add up (a line's own coverage), to `weight` at most where two of
     # its lines cross; the passes lie over each other as charcoal does, each darkening what the
     # other left, so the darkness stays below 1.
