@@ -126,7 +126,8 @@ def run_cli(args, tmp_path=None, script=False, timeout=600, cwd=None):
 def ours(bpy):
     """What the add-on has registered: its classes, its handlers, its Material property."""
     classes = sorted(n for n in dir(bpy.types) if n.startswith("CHARCOAL_"))
-    handlers = [h for name in ("load_post", "render_pre", "frame_change_post", "depsgraph_update_post", "save_pre")
+    handlers = [h for name in ("load_post", "render_pre", "render_post", "render_cancel", "frame_change_post",
+                               "depsgraph_update_post", "save_pre")
                 for h in getattr(bpy.app.handlers, name)
                 if "charcoal" in getattr(h, "__module__", "")]
     return classes, handlers, hasattr(bpy.types.Material, "charcoal")

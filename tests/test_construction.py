@@ -113,3 +113,15 @@ def test_a_figure_must_be_points_on_the_frame():
         block_in([np.zeros((10, 3))], W, H)
     with pytest.raises(ValueError, match=r"\(N, 3\)"):
         hull_sample(np.zeros((10, 2)))
+
+
+def test_the_hull_sample_of_many_points_is_taken_in_chunks(monkeypatch):
+    from charcoal.textures import construction
+
+    rng = np.random.default_rng(3)
+    cloud = rng.normal(size=(3 * construction.HULL_CHUNK + 17, 3))
+    cloud[-1] = (9.0, 9.0, 9.0)  # an extreme point in the last, short chunk
+    chunked = {tuple(p) for p in hull_sample(cloud)}
+    monkeypatch.setattr(construction, "HULL_CHUNK", len(cloud))  # all of them at once
+    assert chunked == {tuple(p) for p in hull_sample(cloud)}
+    assert (9.0, 9.0, 9.0) in chunked

@@ -161,3 +161,44 @@ def test_lines_are_faint_where_they_cross_a_figure(bpy_module, tmp_path):
     on, off = relative[in_band & (radius < 0.9)].mean(), relative[in_band & (radius > 1.2)].mean()
     assert off > 0.4
     assert on / off == pytest.approx(ON_FIGURE, abs=0.12)
+
+
+def test_each_scene_renders_its_own_lines(bpy_module, tmp_path):
+    from charcoal.charcoal_addon import api
+
+    first, sphere = _figure_scene(bpy_module)
+    api.add_paper(first, edges=False)
+    bpy_module.ops.scene.new(type="FULL_COPY")  # the second scene: its own sphere and camera
+    second = bpy_module.context.scene
+    next(o for o in second.objects if o.type == "MESH").location.x += 0.8
+    bpy_module.context.view_layer.update()
+    api.add_paper(second, edges=False)
+    # One image for the file (the paper's group is one): each render draws its scene's lines
+    # into it, and nothing else (the viewport's scene is the second) redraws it before the
+    # frame is composited.
+    composited = {}
+
+    def after_render(scene, *_):
+        composited[scene.name] = _lines_image(bpy_module)
+
+    bpy_module.app.handlers.render_post.append(after_render)
+    try:
+        for scene in (first, second, first):
+            render(tmp_path, scene.name, scene)
+            assert np.array_equal(composited[scene.name], _lines_drawn_for(bpy_module, scene))
+    finally:
+        bpy_module.app.handlers.render_post.remove(after_render)
+    assert not np.array_equal(composited[first.name], composited[second.name])
+
+
+def _lines_drawn_for(bpy, scene):
+    """The scene's lines drawn afresh, then the image put back as it was."""
+    from charcoal.charcoal_addon.engine import construction, paper
+
+    image = bpy.data.images[construction.IMAGE_NAME]
+    kept = np.empty(len(image.pixels), dtype=np.float32)
+    image.pixels.foreach_get(kept)
+    construction.draw(scene, paper.read_settings(scene), paper.paper_node(scene), force=True)
+    lines = _lines_image(bpy)
+    image.pixels.foreach_set(kept)
+    return lines

@@ -8,13 +8,18 @@ them, two viewers chose the drawing with them in 14 of 16 pairs (2 undecided, no
 session 17: "light, straight guide lines, the kind an artist sketches first to set proportions
 and angles").
 
+Built into the sheet, the lines won 16 of 16 side-by-sides; a viewer of single drawings then
+called them "ruler-straight hairlines, the same width all along, cutting through the objects",
+hence their strands, waver and fading on figures.
+
 Here each line is a support line of the figure's outline on the frame (the convex hull of its
 projected points, n . p = max over the points), at directions spread round the circle from an
 angle of the figure's own; consecutive lines meet at the envelope's corners, and each is drawn
 from corner to corner and a random share further (`overshoot`), in two light passes a pixel
-or so apart that fade in and out along it, slightly bowed as a long stroke of the arm is.
-The lines are splatted along their length (cost grows with their length, not with the frame),
-so they can be redrawn whenever the camera moves.
+or so apart, each two to four strands wide and pressed unevenly along its length, wavering a
+little and slightly bowed as a long stroke of the arm is. Figures that overlap on the frame
+are blocked in as one. The lines are splatted along their length (cost grows with their
+length, not with the frame), so they can be redrawn whenever the camera moves.
 
 Pure numpy: the add-on projects each figure's points and hands them here
 (charcoal_addon/engine/construction.py); the sheet lays the darkness on the tooth like the
@@ -32,6 +37,7 @@ from . import validate
 __all__ = ["hull_sample", "block_in", "check_block_in"]
 
 HULL_DIRECTIONS = 512  # directions whose extreme points sample a mesh's convex hull
+HULL_CHUNK = 16384  # points projected at a time
 MIN_EXTENT = 12.0  # pixels: a figure smaller than this on the frame gets no lines
 PASSES = ((0.0, 1.0), (1.1, 0.6))  # (offset away from the figure in pixels, share of its weight)
 STEP = 0.5  # pixels between splats along a line
@@ -59,8 +65,16 @@ def hull_sample(points, directions: int = HULL_DIRECTIONS) -> np.ndarray:
     ring = np.sqrt(np.maximum(0.0, 1.0 - z * z))
     turn = math.pi * (3.0 - math.sqrt(5.0)) * k
     towards = np.stack([ring * np.cos(turn), ring * np.sin(turn), z], axis=1)
-    extreme = np.unique(np.argmax(points @ towards.T, axis=0))
-    return points[extreme]
+    # In chunks: a million points times 512 directions at once would be 4 GB. Directions by
+    # rows, so each argmax runs along contiguous memory (down the columns it was 7 times slower).
+    best, where = np.full(directions, -np.inf), np.zeros(directions, dtype=np.int64)
+    for start in range(0, len(points), HULL_CHUNK):
+        along = towards @ points[start:start + HULL_CHUNK].T
+        index = np.argmax(along, axis=1)
+        value = along[np.arange(directions), index]
+        better = value > best
+        best[better], where[better] = value[better], index[better] + start
+    return points[np.unique(where)]
 
 
 def check_block_in(width, height, seed, weight, overshoot, sides) -> tuple:
@@ -131,7 +145,7 @@ def _grouped(outlines, keys) -> list:
             if boxes[i] is not None and boxes[j] is not None and _boxes_overlap(boxes[i], boxes[j]):
                 parent[root(i)] = root(j)
     groups = {}
-    for i, points in enumerate(outlines):
+    for i in range(len(outlines)):
         groups.setdefault(root(i), []).append(i)
     return [(min(keys[i] for i in members), np.concatenate([outlines[i] for i in members]))
             for members in groups.values()]
@@ -225,7 +239,7 @@ def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.
     lines (its index if none), so one figure's lines stay put when others come or go. The same
     figures, keys and seed give the same lines."""
     width, height, seed, weight, overshoot, sides = check_block_in(width, height, seed, weight, overshoot, sides)
-    passes = [np.zeros((height, width), dtype=np.float64) for _ in PASSES]
+    passes = [np.zeros((height, width), dtype=np.float32) for _ in PASSES]  # (a 4096-pixel frame: 64 MB each)
     if weight == 0.0:
         return passes[0].astype(np.float32)
     figures = list(figures)
@@ -241,7 +255,7 @@ def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.
     # Within a pass the splats add up (a line's own coverage), to `weight` at most where two of
     # its lines cross; the passes lie over each other as charcoal does, each darkening what the
     # other left, so the darkness stays below 1.
-    light = np.ones((height, width), dtype=np.float64)
+    light = np.ones((height, width), dtype=np.float32)
     for image in passes:
         light *= 1.0 - np.clip(image, 0.0, weight)
-    return (1.0 - light).astype(np.float32)
+    return 1.0 - light

@@ -24,7 +24,9 @@ from .camera import frame_size
 IMAGE_NAME = "Charcoal Construction Lines"
 IMAGE_KEY = "charcoal_construction"  # on the image: what drew it (originals.purge removes it with the paper)
 _hulls = {}  # object name -> (geometry key, object-space hull sample)
-_drawn = {}  # scene name -> what the lines were last drawn from
+# What the image's lines were last drawn from (the scene among it): one image for the file, as
+# the paper's group is one, so a second scene's render must redraw what the first one left.
+_drawn = {"state": None}
 
 
 def _figures(scene) -> list:
@@ -90,11 +92,11 @@ def draw(scene, settings, node, depsgraph=None, force: bool = False) -> bool:
     if depsgraph is None:
         depsgraph = bpy.context.evaluated_depsgraph_get()
     # What decides the lines: without a change there, redrawing would only cost time.
-    state = (width, height, scene.render.pixel_aspect_x, scene.render.pixel_aspect_y, settings.sheet_seed,
+    state = (scene.name, width, height, scene.render.pixel_aspect_x, scene.render.pixel_aspect_y, settings.sheet_seed,
              _camera_state(camera) if figures else None,
              tuple((o.name, tuple(map(tuple, o.matrix_world)), len(o.evaluated_get(depsgraph).data.vertices))
                    for o in figures))
-    if not force and _drawn.get(scene.name) == state and bpy.data.images.get(IMAGE_NAME) is not None:
+    if not force and _drawn["state"] == state and bpy.data.images.get(IMAGE_NAME) is not None:
         return False
     outlines = [_on_frame(scene, depsgraph, _hull(o, depsgraph), o.matrix_world, (width, height)) for o in figures]
     keys = [zlib.crc32(o.name.encode("utf-8")) & 0x7FFFFFFF for o in figures]
@@ -109,13 +111,14 @@ def draw(scene, settings, node, depsgraph=None, force: bool = False) -> bool:
     group_image = node.node_tree.nodes[CONSTRUCTION_IMAGE_NODE]
     if group_image.image != image:
         group_image.image = image
-    _drawn[scene.name] = state
+    _drawn["state"] = state
     return True
 
 
 def forget(scene) -> None:
     """The paper taken off: its lines go with it."""
-    _drawn.pop(scene.name, None)
+    if _drawn["state"] is not None and _drawn["state"][0] == scene.name:
+        _drawn["state"] = None
     image = bpy.data.images.get(IMAGE_NAME)
     if image is not None and image.get(IMAGE_KEY) and image.users == 0:
         bpy.data.images.remove(image)

@@ -76,11 +76,22 @@ def draw_construction(scene, depsgraph=None) -> bool:
     return settings is not None and construction.draw(scene, settings, node, depsgraph)
 
 
+_rendering = []  # the scenes being rendered: the viewport's redraws wait for them
+
+
 @bpy.app.handlers.persistent
 def _render_pre(scene, *_):
+    if scene.name not in _rendering:
+        _rendering.append(scene.name)
     if paper_node(scene) is not None:
         refresh_frame_image(scene)  # (4.2 only)
         draw_construction(scene)  # the frame's own lines, each frame of an animation
+
+
+@bpy.app.handlers.persistent
+def _render_done(scene, *_):
+    while scene.name in _rendering:
+        _rendering.remove(scene.name)
 
 
 @bpy.app.handlers.persistent
@@ -91,7 +102,9 @@ def _frame_change(scene, depsgraph=None, *_):
 @bpy.app.handlers.persistent
 def _after_update(scene, depsgraph):
     # Only a moved camera or object, or a changed mesh, can move the lines; draw() checks the rest.
-    if any(update.is_updated_transform or update.is_updated_geometry for update in depsgraph.updates):
+    # Not while a render is on: the viewport's scene would overwrite the rendered scene's lines
+    # (one image for the file) before they are composited.
+    if not _rendering and any(u.is_updated_transform or u.is_updated_geometry for u in depsgraph.updates):
         draw_construction(scene, depsgraph)
 
 
@@ -100,8 +113,8 @@ def _before_save(*_):
     construction.pack()
 
 
-HANDLERS = (("render_pre", _render_pre), ("frame_change_post", _frame_change), ("depsgraph_update_post", _after_update),
-            ("save_pre", _before_save))
+HANDLERS = (("render_pre", _render_pre), ("render_post", _render_done), ("render_cancel", _render_done),
+            ("frame_change_post", _frame_change), ("depsgraph_update_post", _after_update), ("save_pre", _before_save))
 
 
 def ensure_handler() -> None:
