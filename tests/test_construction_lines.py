@@ -202,3 +202,16 @@ def _lines_drawn_for(bpy, scene):
     lines = _lines_image(bpy)
     image.pixels.foreach_set(kept)
     return lines
+
+
+def test_an_image_of_the_users_with_the_same_name_is_left_alone(bpy_module):
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import construction
+
+    scene, _ = _figure_scene(bpy_module)
+    theirs = bpy_module.data.images.new(construction.IMAGE_NAME, 8, 8)
+    theirs.pixels.foreach_set(np.full(8 * 8 * 4, 0.25, dtype=np.float32))
+    api.add_paper(scene)
+    ours = construction.lines_image()
+    assert ours is not None and ours != theirs and tuple(ours.size) == (SIZE, SIZE)
+    assert tuple(theirs.size) == (8, 8) and theirs.pixels[0] == pytest.approx(0.25, abs=1.0 / 255)  # (8 bits)

@@ -24,8 +24,8 @@ from .camera import frame_size
 IMAGE_NAME = "Charcoal Construction Lines"
 IMAGE_KEY = "charcoal_construction"  # on the image: what drew it (originals.purge removes it with the paper)
 _hulls = {}  # object name -> (geometry key, object-space hull sample)
-# What the image's lines were last drawn from (the scene among it): one image for the file, as
-# the paper's group is one, so a second scene's render must redraw what the first one left.
+# What the image's lines were last drawn from (the scene's name first): one image for the file,
+# as the paper's group is one, so a second scene's render must redraw what the first one left.
 _drawn = {"state": None}
 
 
@@ -62,8 +62,14 @@ def _on_frame(scene, depsgraph, points, matrix_world, size) -> np.ndarray:
     return np.stack([(ndc[:, 0] + 1.0) * 0.5 * width, (1.0 - ndc[:, 1]) * 0.5 * height], axis=1)
 
 
+def lines_image():
+    """The image the lines are drawn into (found by its tag, not its name: an image of the
+    user's that happens to be called so is never drawn over or removed), or None."""
+    return next((i for i in bpy.data.images if i.get(IMAGE_KEY) and i.library is None), None)
+
+
 def _image(width: int, height: int):
-    image = bpy.data.images.get(IMAGE_NAME)
+    image = lines_image()
     if image is not None and tuple(image.size) != (width, height):
         bpy.data.images.remove(image)
         image = None
@@ -96,7 +102,7 @@ def draw(scene, settings, node, depsgraph=None, force: bool = False) -> bool:
              _camera_state(camera) if figures else None,
              tuple((o.name, tuple(map(tuple, o.matrix_world)), len(o.evaluated_get(depsgraph).data.vertices))
                    for o in figures))
-    if not force and _drawn["state"] == state and bpy.data.images.get(IMAGE_NAME) is not None:
+    if not force and _drawn["state"] == state and lines_image() is not None:
         return False
     outlines = [_on_frame(scene, depsgraph, _hull(o, depsgraph), o.matrix_world, (width, height)) for o in figures]
     keys = [zlib.crc32(o.name.encode("utf-8")) & 0x7FFFFFFF for o in figures]
@@ -119,14 +125,14 @@ def forget(scene) -> None:
     """The paper taken off: its lines go with it."""
     if _drawn["state"] is not None and _drawn["state"][0] == scene.name:
         _drawn["state"] = None
-    image = bpy.data.images.get(IMAGE_NAME)
-    if image is not None and image.get(IMAGE_KEY) and image.users == 0:
+    image = lines_image()
+    if image is not None and image.users == 0:
         bpy.data.images.remove(image)
 
 
 def pack() -> None:
     """Keep the lines in a saved file (generated pixels are not saved unless packed): a render
     farm's worker may lack the add-on."""
-    image = bpy.data.images.get(IMAGE_NAME)
-    if image is not None and image.get(IMAGE_KEY):
+    image = lines_image()
+    if image is not None:
         image.pack()
