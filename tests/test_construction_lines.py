@@ -215,3 +215,20 @@ def test_an_image_of_the_users_with_the_same_name_is_left_alone(bpy_module):
     ours = construction.lines_image()
     assert ours is not None and ours != theirs and tuple(ours.size) == (SIZE, SIZE)
     assert tuple(theirs.size) == (8, 8) and theirs.pixels[0] == pytest.approx(0.25, abs=1.0 / 255)  # (8 bits)
+
+
+def test_editing_a_mesh_waits_for_object_mode(bpy_module):
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine import construction
+
+    scene, sphere = _figure_scene(bpy_module)
+    api.add_paper(scene, edges=False)
+    before = construction._drawn["state"]
+    bpy_module.context.view_layer.objects.active = sphere
+    bpy_module.ops.object.mode_set(mode="EDIT")
+    bpy_module.ops.transform.translate(value=(0.5, 0.0, 0.0))  # the whole mesh, in edit mode
+    bpy_module.context.view_layer.update()
+    assert construction._drawn["state"] == before  # no hull sampled while editing
+    bpy_module.ops.object.mode_set(mode="OBJECT")
+    bpy_module.context.view_layer.update()
+    assert construction._drawn["state"] != before  # back in object mode, the lines follow

@@ -34,17 +34,27 @@ def _figures(scene) -> list:
                    and not o.hide_render), key=lambda o: o.name)
 
 
-def _hull(obj, depsgraph) -> np.ndarray:
-    """The object's hull sample in its own coordinates (of the evaluated mesh: modifiers count)."""
-    mesh = obj.evaluated_get(depsgraph).data
-    count = len(mesh.vertices)
-    points = np.empty(count * 3, dtype=np.float64)
-    mesh.vertices.foreach_get("co", points)
-    points = points.reshape(count, 3)
-    key = (count, float(points[:: max(1, count // 4096)].sum()) if count else 0.0)
+GEOMETRY_SAMPLE = 512  # vertices read to tell whether a mesh changed (all of them: 10 ms a million)
+
+
+def _geometry_key(obj, depsgraph) -> tuple:
+    """What tells a changed mesh (the evaluated one: modifiers count): its vertex count and the
+    sum of a spread of its vertices. A change that moves none of them goes unseen until the next
+    one that does."""
+    vertices = obj.evaluated_get(depsgraph).data.vertices
+    count = len(vertices)
+    step = max(1, count // GEOMETRY_SAMPLE)
+    return count, sum(sum(vertices[i].co) for i in range(0, count, step))
+
+
+def _hull(obj, depsgraph, key) -> np.ndarray:
+    """The object's hull sample in its own coordinates, sampled again when `key` changes."""
     cached = _hulls.get(obj.name)
     if cached is None or cached[0] != key:
-        cached = _hulls[obj.name] = (key, hull_sample(points))
+        vertices = obj.evaluated_get(depsgraph).data.vertices
+        points = np.empty(len(vertices) * 3, dtype=np.float64)
+        vertices.foreach_get("co", points)
+        cached = _hulls[obj.name] = (key, hull_sample(points.reshape(-1, 3)))
     return cached[1]
 
 
@@ -98,13 +108,14 @@ def draw(scene, settings, node, depsgraph=None, force: bool = False) -> bool:
     if depsgraph is None:
         depsgraph = bpy.context.evaluated_depsgraph_get()
     # What decides the lines: without a change there, redrawing would only cost time.
+    geometry = [_geometry_key(o, depsgraph) for o in figures]
     state = (scene.name, width, height, scene.render.pixel_aspect_x, scene.render.pixel_aspect_y, settings.sheet_seed,
              _camera_state(camera) if figures else None,
-             tuple((o.name, tuple(map(tuple, o.matrix_world)), len(o.evaluated_get(depsgraph).data.vertices))
-                   for o in figures))
+             tuple((o.name, tuple(map(tuple, o.matrix_world)), key) for o, key in zip(figures, geometry)))
     if not force and _drawn["state"] == state and lines_image() is not None:
         return False
-    outlines = [_on_frame(scene, depsgraph, _hull(o, depsgraph), o.matrix_world, (width, height)) for o in figures]
+    outlines = [_on_frame(scene, depsgraph, _hull(o, depsgraph, key), o.matrix_world, (width, height))
+                for o, key in zip(figures, geometry)]
     keys = [zlib.crc32(o.name.encode("utf-8")) & 0x7FFFFFFF for o in figures]
     # Drawn at full weight: the group's Construction socket sets how dark they are.
     darkness = block_in(outlines, width, height, seed=settings.sheet_seed, weight=1.0, keys=keys)

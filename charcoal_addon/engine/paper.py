@@ -103,8 +103,12 @@ def _frame_change(scene, depsgraph=None, *_):
 def _after_update(scene, depsgraph):
     # Only a moved camera or object, or a changed mesh, can move the lines; draw() checks the rest.
     # Not while a render is on: the viewport's scene would overwrite the rendered scene's lines
-    # (one image for the file) before they are composited.
-    if not _rendering and any(u.is_updated_transform or u.is_updated_geometry for u in depsgraph.updates):
+    # (one image for the file) before they are composited. Not in edit or sculpt mode: each
+    # stroke would sample the mesh's hull again (about a second for a million vertices); the
+    # lines follow when the artist is back in object mode.
+    if _rendering or getattr(bpy.context, "mode", "OBJECT") != "OBJECT":
+        return
+    if any(u.is_updated_transform or u.is_updated_geometry for u in depsgraph.updates):
         draw_construction(scene, depsgraph)
 
 
