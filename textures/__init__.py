@@ -1,4 +1,5 @@
-"""Pure-numpy texture engine: operators, contrast enhanced textures, paper, and the bank.
+"""Pure-numpy texture engine: operators, contrast enhanced textures, paper, the bank, and the
+construction lines the sheet lays over a drawing (`textures.construction`).
 
 Never imports bpy, so scripts and tests use it in plain Python::
 

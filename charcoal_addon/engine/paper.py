@@ -2,7 +2,10 @@
 
 Adding inserts the group between whatever fed the final output (Composite on 4.x, the group
 output on 5.x) and that output, keeping every other node of the user's compositor graph.
-Removing reconnects the two ends as they were. Adding twice is adding once.
+Removing reconnects the two ends as they were. Adding twice is adding once. The paper's
+handlers keep what the group shows in step with the scene: 4.2's frame-sized paper, and the
+construction lines (construction.py), redrawn before each render, on frame changes and when
+the camera or a figure moves.
 """
 
 from __future__ import annotations
