@@ -18,7 +18,7 @@ import numpy as np
 
 from ...node_groups.sheet_compositor import CONSTRUCTION_IMAGE_NODE
 from ...textures.construction import block_in, hull_sample
-from . import ground, originals
+from . import ground, images, originals
 from .camera import frame_size
 
 IMAGE_NAME = "Charcoal Construction Lines"
@@ -58,15 +58,19 @@ def _hull(obj, depsgraph, key) -> np.ndarray:
     return cached[1]
 
 
-def _on_frame(scene, depsgraph, points, matrix_world, size) -> np.ndarray:
-    """World points of an object (its hull sample and matrix) in frame pixels (x right, y down);
-    those behind the camera left out."""
-    width, height = size
+def _to_clip(scene, depsgraph, size):
+    """The scene camera's world-to-clip matrix for a frame of `size` pixels."""
     camera = scene.camera
-    projection = camera.calc_matrix_camera(depsgraph, x=int(width), y=int(height),
+    projection = camera.calc_matrix_camera(depsgraph, x=int(size[0]), y=int(size[1]),
                                            scale_x=scene.render.pixel_aspect_x, scale_y=scene.render.pixel_aspect_y)
-    to_clip = np.array(projection @ camera.matrix_world.inverted() @ matrix_world)
-    clip = np.c_[points, np.ones(len(points))] @ to_clip.T
+    return projection @ camera.matrix_world.inverted()
+
+
+def _on_frame(to_clip, points, matrix_world, size) -> np.ndarray:
+    """Object points (its hull sample) in frame pixels (x right, y down), through the camera's
+    `to_clip` and the object's matrix; those behind the camera left out."""
+    width, height = size
+    clip = np.c_[points, np.ones(len(points))] @ np.array(to_clip @ matrix_world).T
     ahead = clip[:, 3] > 1e-6
     ndc = clip[ahead, :2] / clip[ahead, 3:4]
     return np.stack([(ndc[:, 0] + 1.0) * 0.5 * width, (1.0 - ndc[:, 1]) * 0.5 * height], axis=1)
@@ -75,19 +79,7 @@ def _on_frame(scene, depsgraph, points, matrix_world, size) -> np.ndarray:
 def lines_image():
     """The image the lines are drawn into (found by its tag, not its name: an image of the
     user's that happens to be called so is never drawn over or removed), or None."""
-    return next((i for i in bpy.data.images if i.get(IMAGE_KEY) and i.library is None), None)
-
-
-def _image(width: int, height: int):
-    image = lines_image()
-    if image is not None and tuple(image.size) != (width, height):
-        bpy.data.images.remove(image)
-        image = None
-    if image is None:
-        image = bpy.data.images.new(IMAGE_NAME, width, height, alpha=False, float_buffer=False)
-        image.colorspace_settings.name = "Non-Color"  # darkness, not a colour
-        image[IMAGE_KEY] = True
-    return image
+    return images.tagged(IMAGE_KEY)
 
 
 def _camera_state(camera) -> tuple:
@@ -114,12 +106,13 @@ def draw(scene, settings, node, depsgraph=None, force: bool = False) -> bool:
              tuple((o.name, tuple(map(tuple, o.matrix_world)), key) for o, key in zip(figures, geometry)))
     if not force and _drawn["state"] == state and lines_image() is not None:
         return False
-    outlines = [_on_frame(scene, depsgraph, _hull(o, depsgraph, key), o.matrix_world, (width, height))
+    to_clip = _to_clip(scene, depsgraph, (width, height)) if figures else None
+    outlines = [_on_frame(to_clip, _hull(o, depsgraph, key), o.matrix_world, (width, height))
                 for o, key in zip(figures, geometry)]
     keys = [zlib.crc32(o.name.encode("utf-8")) & 0x7FFFFFFF for o in figures]
     # Drawn at full weight: the group's Construction socket sets how dark they are.
     darkness = block_in(outlines, width, height, seed=settings.sheet_seed, weight=1.0, keys=keys)
-    image = _image(width, height)
+    image = images.blank(IMAGE_NAME, width, height, IMAGE_KEY)
     pixels = np.empty((height, width, 4), dtype=np.float32)
     pixels[..., :3] = darkness[::-1, :, None]  # Blender's rows run bottom to top
     pixels[..., 3] = 1.0
@@ -133,12 +126,10 @@ def draw(scene, settings, node, depsgraph=None, force: bool = False) -> bool:
 
 
 def forget(scene) -> None:
-    """The paper taken off: its lines go with it."""
+    """The paper taken off: the next paper draws its lines afresh. (The image goes with the
+    group when originals.purge frees them.)"""
     if _drawn["state"] is not None and _drawn["state"][0] == scene.name:
         _drawn["state"] = None
-    image = lines_image()
-    if image is not None and image.users == 0:
-        bpy.data.images.remove(image)
 
 
 def pack() -> None:

@@ -1,7 +1,8 @@
 """The one place where texture images enter Blender.
 
 CETs and papers are 16-bit PNGs in the texture cache (see texture_cache.py); Blender loads
-them as data (Non-Color), so no view transform or colour space touches the tones.
+them as data (Non-Color), so no view transform or colour space touches the tones. Images made
+per frame (4.2's frame-sized paper, the construction lines) are generated here too.
 """
 
 from __future__ import annotations
@@ -70,4 +71,25 @@ def frame_sized(tile_image, width: int, height: int, name: str):
     image.update()
     image.pack()  # generated pixels are not saved otherwise: a worker without the add-on needs them
     image["charcoal_tile"] = tile_image.name
+    return image
+
+
+def tagged(tag: str):
+    """The local image carrying the custom property `tag` (Charcoal's generated images are found
+    by their tag, not their name, so a user's image of that name is left alone), or None."""
+    return next((i for i in bpy.data.images if i.get(tag) and i.library is None), None)
+
+
+def blank(name: str, width: int, height: int, tag: str):
+    """The image tagged `tag`, `width` x `height`, 8-bit Non-Color data: reused at that size,
+    made anew (called `name`) at another. Its pixels are the caller's to set."""
+    image = tagged(tag)
+    if image is not None and tuple(image.size) != (width, height):
+        bpy.data.images.remove(image)
+        image = None
+    if image is None:
+        image = bpy.data.images.new(name, width, height, alpha=False, float_buffer=False)
+        # Before the pixels: on a generated image a later change regenerates it, losing them.
+        image.colorspace_settings.name = "Non-Color"
+        image[tag] = True
     return image
