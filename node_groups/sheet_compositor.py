@@ -8,9 +8,10 @@ Per pixel of the rendered frame, in display values (the 'Standard' view transfor
                                                 charcoal where it is caught (pressed: filled;
                                                 touched lightly: less of it on the peaks)
     c_eff  = c + tooth x (h ^ ((1 - c) / c) - c)  c: the material's charcoal_chalk AOV
-    sheet  = mix(colour, lum(colour), 1 - l) x bump x (1 - d_eff), then mixed towards white by c_eff
-             (l: the lightness with the contour and the construction lines, each laid on the
-             tooth as a line; the charcoal is black, not the paper's hue)
+    sheet  = mix(colour, lum(colour), 1 - l) x bump x l, then mixed towards white by c_eff
+             (l: the lightness 1 - d_eff with the contour and the construction lines, each laid
+             on the tooth as a line, then compressed under MATTE_KNEE towards MATTE_FLOOR: matte
+             darks; the charcoal is black, not the paper's hue)
     out    = mix(frame, sheet, strength)
 
 With h uniform, mean(h^p) = 1 / (p + 1) = d: the deposit keeps the drawing's mean tone, while a
@@ -59,6 +60,7 @@ LIGHT_TOUCH = 3.0  # the tooth's full share from darkness 1 / LIGHT_TOUCH; light
 FILLED = 0.3
 UNEVEN_RELIEF = 0.5  # how far the relief's depth strays from the sheet's depth (0.5: half to 1.5 of it)
 UNEVEN_LIGHT = 0.03  # how much darker the sheet is where it is least light
+MATTE_FLOOR, MATTE_KNEE = 0.1, 0.22  # the drawn lightness under MATTE_KNEE is compressed towards MATTE_FLOOR
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -283,6 +285,13 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
                            name="Drawn Lightness")
     lightness = g.math("MULTIPLY", lightness, g.math("SUBTRACT", 1.0, build_construction(g, height, on_frame, on_figure),
                                                      name="Construction Lightness"), name="Blocked-In Lightness")
+    # Matte darks: charcoal reflects some light however much of it lies there, so where a line
+    # crosses the heaviest charcoal the lightness is compressed from KNEE into [MATTE_FLOOR, KNEE]
+    # (l' = max(l, FLOOR + (1 - FLOOR / KNEE) l): the same above KNEE), keeping the tooth's
+    # variation instead of clipping it flat. The contour over a shadow side went to 0.03, "close
+    # to digital black" (session 18; photographed charcoal's darks are 0.12-0.2).
+    lightness = g.math("MAXIMUM", lightness, g.math("MULTIPLY_ADD", lightness, 1.0 - MATTE_FLOOR / MATTE_KNEE,
+                                                    MATTE_FLOOR, name="Matte Compressed"), name="Matte Lightness")
     grey = g.math("MULTIPLY", bump, lightness, name="Sheet Grey")
     # Charcoal is a black pigment on the paper, not a tint of it: the denser it lies, the less of
     # the paper's hue is left (multiplied through, the darks of toned paper read as "blue-black",

@@ -298,3 +298,32 @@ def test_light_passages_are_touched_by_the_tooth_not_peppered(bpy_module, tmp_pa
     # 2.8% touched lightly.
     assert (change[light] > 0.15).mean() <= 0.05
     assert abs(change[light].mean()) < 0.06  # the tone survives (the off-white sheet: about 0.04)
+
+
+def test_a_line_over_the_heaviest_charcoal_stays_matte(bpy_module, tmp_path):
+    """Matte darks: where the contour crosses the darkest shadow the sheet is compressed towards
+    MATTE_FLOOR, not taken to black; its texture and the line beside lighter tones are kept."""
+    from charcoal.charcoal_addon import api
+    from charcoal.node_groups.sheet_compositor import MATTE_KNEE
+
+    scene, sphere = sphere_scene(SIZE, ORTHO, segments=64, rings=32)
+    bpy_module.ops.object.light_add(type="SUN")
+    sun = bpy_module.context.active_object
+    sun.rotation_euler = sun_rotation_towards((-1.0, 0.0, 0.35))
+    api.apply([sphere], preset="smudged", light="sun", sun=sun.name, darkest=0.05)
+    api.add_paper(scene, edges=False, construction=0.0)
+    without = render(tmp_path, "no_edges", scene)
+    api.add_paper(scene, edges=True, construction=0.0)
+    drawn = render(tmp_path, "edges", scene)
+    c = (np.arange(SIZE) + 0.5 - SIZE / 2) * ORTHO / SIZE
+    x, y = np.meshgrid(c, -c)
+    figure = np.hypot(x, y) < 1.0 + 3 * ORTHO / SIZE
+    shadow_rim = figure & (np.hypot(x, y) > 1.0 - 4 * ORTHO / SIZE) & (x > 0.7)
+    assert shadow_rim.sum() > 50
+    # About 0.1 at the darkest (the floor, times the sheet's own light), never black (0.03 before).
+    assert drawn[figure].min() >= 0.09, drawn[figure].min()
+    assert np.percentile(without[figure], 1) < MATTE_KNEE  # there is charcoal that dark to compress
+    dark = drawn[shadow_rim] < MATTE_KNEE
+    assert dark.mean() > 0.3
+    assert drawn[shadow_rim][dark].std() > 0.01  # compressed, not clipped flat
+    assert (without - drawn)[shadow_rim].mean() > 0.02  # the line still darkens the rim
