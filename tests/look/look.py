@@ -12,8 +12,8 @@ script makes them, so rounds of different sessions can be compared (same scenes,
     .venv/bin/python tests/look/look.py pairs OUT/base OUT/new OUT/pairs
     .venv/bin/python tests/look/look.py split OUT/base OUT/new OUT/split
 
-`pairs` writes two folders (`a`, and `b` with every pair's sides swapped), one for each of two
-viewers, with as many pairs showing the first round on the left as on the right; `split` writes
+`pairs` writes two folders (`a`, and `b` with every pair's order swapped), one for each of two
+viewers, with as many pairs showing the first round as picture 1 as picture 2; `split` writes
 two folders of single drawings, the first viewer seeing half the scenes from the first round
 and half from the second, the other viewer the rest (a first-impression comparison). Each folder
 has its key beside it, never in it. What to ask is in PROMPTS.md.
@@ -228,29 +228,28 @@ def show(drawings: Path, out: Path, seed: str = "look") -> None:
 
 
 def pairs(first: Path, second: Path, out: Path) -> None:
-    """Side by sides (first and second round of each scene), half with the first on the left;
-    folder b has every pair swapped, for a second viewer."""
-    from PIL import Image
+    """Pairs (first and second round of each scene), half with the first shown as picture 1;
+    folder b has every pair swapped, for a second viewer.
 
+    Each picture is its own file (pair_3_1.png, pair_3_2.png), not one side-by-side image: in
+    side-by-sides four viewers of session 18 called the right half "softer, slightly blurred" in
+    every pair, two identical drawings included, and picked the left in 31 of 32 pairs whichever
+    drawing was there (most likely they see a wide image's right half at less detail)."""
     for drawings in (first, second):
         _check(drawings, ".png", "round")
     names = [name for name, _, _ in ROUND]
     rng = random.Random(f"{first}{second}")
     rng.shuffle(names)
-    left_first = [i % 2 == 0 for i in range(len(names))]
-    rng.shuffle(left_first)
+    first_shown_first = [i % 2 == 0 for i in range(len(names))]
+    rng.shuffle(first_shown_first)
     for view, swap in (("a", False), ("b", True)):
         folder = _fresh(out / view)
         with open(out / f"{view}.key.txt", "w") as key:
-            for i, (name, first_left) in enumerate(zip(names, left_first), 1):
-                first_left ^= swap
-                sides = [Image.open(r / f"{name}.png").convert("RGB") for r in ((first, second) if first_left else (second, first))]
-                width, height = sides[0].size
-                sheet = Image.new("RGB", (2 * width + 24, height), "white")
-                sheet.paste(sides[0], (0, 0))
-                sheet.paste(sides[1], (width + 24, 0))
-                sheet.save(folder / f"pair_{i}.png")
-                key.write(f"pair_{i} {name} left={'first' if first_left else 'second'}\n")
+            for i, (name, first_one) in enumerate(zip(names, first_shown_first), 1):
+                first_one ^= swap
+                for number, drawings in enumerate((first, second) if first_one else (second, first), 1):
+                    shutil.copy(drawings / f"{name}.png", folder / f"pair_{i}_{number}.png")
+                key.write(f"pair_{i} {name} 1={'first' if first_one else 'second'}\n")
 
 
 def split(first: Path, second: Path, out: Path) -> None:
