@@ -320,7 +320,7 @@ def test_a_line_over_the_heaviest_charcoal_stays_matte(bpy_module, tmp_path):
     figure = np.hypot(x, y) < 1.0 + 3 * ORTHO / SIZE
     shadow_rim = figure & (np.hypot(x, y) > 1.0 - 4 * ORTHO / SIZE) & (x > 0.7)
     assert shadow_rim.sum() > 50
-    # About 0.1 at the darkest (the floor, times the sheet's own light), never black (0.03 before).
+    # About 0.1 at the darkest (the floor, times the sheet's own light), never black (0.008 without it).
     assert drawn[figure].min() >= 0.09, drawn[figure].min()
     assert np.percentile(without[figure], 1) < MATTE_KNEE  # there is charcoal that dark to compress
     dark = drawn[shadow_rim] < MATTE_KNEE
