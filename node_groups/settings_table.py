@@ -292,7 +292,10 @@ PAPER = (
             "white and cream)", section="Paper", label="Chalk"),
     Setting("edges", "bool", True, flag="--edges", help="lost-and-found contour from the material's charcoal_contour pass",
             section="Paper", label="Edges"),
-    Setting("edge_weight", "float", 0.75, hard=(0.0, 1.0), flag="--edge-weight",
+    # 0.4: against 0.75, two viewers shown each pair as two files chose it 7 to 0 (9 undecided):
+    # "a dark, even, unbroken line read as machine-made, a lighter, uneven line that fades in and
+    # out as drawn by hand" (session 18; singles named "the same dark contour band on every form").
+    Setting("edge_weight", "float", 0.4, hard=(0.0, 1.0), flag="--edge-weight",
             help="the contour's darkness on the shadow side", section="Paper", label="Edge Weight"),
     Setting("lit_line", "float", 0.5, hard=(0.0, 1.0), flag="--lit-line",
             help="the contour's darkness on the lit side, as a share of the shadow side's (lost and found; 0: lost)",

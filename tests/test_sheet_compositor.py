@@ -169,7 +169,8 @@ def test_sheet_settings_are_validated(bpy_module, changes):
 
 
 def test_lost_and_found_contour(bpy_module, tmp_path):
-    """A sphere lit from -x: the contour is drawn on the dark side, faint and broken on the lit."""
+    """A sphere lit from -x: the contour is drawn on the dark side, faint and broken on the lit
+    (at a weight of 0.75, heavier than the default, so the lit side's share is measurable)."""
     from charcoal.charcoal_addon import api
 
     scene, sphere = sphere_scene(SIZE, ORTHO, segments=64, rings=32)
@@ -179,7 +180,7 @@ def test_lost_and_found_contour(bpy_module, tmp_path):
     api.apply([sphere], preset="lightly_shaded", light="sun", sun=sun.name)
     api.add_paper(scene, edges=False)
     without = render(tmp_path, "no_edges", scene)
-    api.add_paper(scene, edges=True)
+    api.add_paper(scene, edges=True, edge_weight=0.75)
     assert not scene.view_layers[0].use_pass_normal  # the material's contour pass is enough
     drawn = render(tmp_path, "edges", scene)
     line = without - drawn  # how much the contour darkened each pixel
@@ -193,11 +194,11 @@ def test_lost_and_found_contour(bpy_module, tmp_path):
     assert 0.0 < line[lit].mean() <= line[dark].mean() / 3  # lost: faint, not gone
     assert (line[lit] < 0.02).mean() > 0.2  # and broken
     # lit_line sets the lit side's weight as a share of the shadow side's: half of it, then none.
-    api.add_paper(scene, edges=True, lit_line=0.25)
+    api.add_paper(scene, edges=True, edge_weight=0.75, lit_line=0.25)
     fainter = without - render(tmp_path, "lit_quarter", scene)
     assert 0.3 < fainter[lit].mean() / line[lit].mean() < 0.7
     assert fainter[dark].mean() == pytest.approx(line[dark].mean(), rel=0.1)  # the shadow side's as it was
-    api.add_paper(scene, edges=True, lit_line=0.0)
+    api.add_paper(scene, edges=True, edge_weight=0.75, lit_line=0.0)
     assert (without - render(tmp_path, "lit_none", scene))[lit].mean() < 0.1 * line[lit].mean()
     api.add_paper(scene, edges=False)
     assert np.array_equal(render(tmp_path, "off_again", scene), without)
@@ -266,7 +267,7 @@ def test_the_shadow_sides_contour_is_lost_in_stretches(bpy_module, tmp_path):
     api.apply(balls, preset="lightly_shaded", light="sun", sun=sun.name)
     api.add_paper(scene, edges=False, construction=0.0)  # the contour alone: the lines darken the ring as well
     without = render(tmp_path, "no_edges", scene)
-    api.add_paper(scene, edges=True)
+    api.add_paper(scene, edges=True, edge_weight=0.75)
     line = without - render(tmp_path, "edges", scene)
     c = (np.arange(size) + 0.5 - size / 2) * ortho / size
     x, y = np.meshgrid(c, -c)
