@@ -125,3 +125,20 @@ def test_the_hull_sample_of_many_points_is_taken_in_chunks(monkeypatch):
     monkeypatch.setattr(construction, "HULL_CHUNK", len(cloud))  # all of them at once
     assert chunked == {tuple(p) for p in hull_sample(cloud)}
     assert (9.0, 9.0, 9.0) in chunked
+
+
+@pytest.mark.parametrize("whole", [30.0, 200.0, 1500.0])
+def test_a_long_line_is_laid_as_several_overlapping_strokes(whole):
+    # A ruled line is one stroke end to end; a hand lays a long guide line as a few shorter
+    # strokes along one course, each running on into the next (or stopping just short of it).
+    from charcoal.textures.construction import PIECE_LENGTH, PIECE_OVERLAP, _pieces
+
+    for seed in range(20):
+        pieces = _pieces(whole, np.random.default_rng(seed))
+        assert pieces[0][0] == 0.0 and pieces[-1][1] == 1.0  # from end to end of the line
+        assert whole / PIECE_LENGTH[1] - 1 <= len(pieces) <= whole / PIECE_LENGTH[0] + 1
+        for (_, end), (start, _) in zip(pieces, pieces[1:]):
+            assert -PIECE_OVERLAP[1] <= (start - end) * whole <= -PIECE_OVERLAP[0] + 1e-9  # into the last, or a small gap
+        assert all(0.0 <= a < b <= 1.0 for a, b in pieces)
+    if whole >= 1000.0:
+        assert len(pieces) >= 8

@@ -46,6 +46,12 @@ GROUPED = 0.25  # figures whose boxes on the frame share this much of the smalle
 # strands 0.8 apart a viewer still saw "ruler-straight hairlines" (session 17).
 FEWEST_STRANDS, MOST_STRANDS, STRAND_SPACING = 2, 4, 0.9
 WAVER = 0.6  # pixels: how far a line strays from its course, slowly
+# A line is laid as strokes of PIECE_LENGTH pixels or so, each running PIECE_OVERLAP pixels
+# into the one before (a negative overlap: a gap), set off its course by up to PIECE_OFFSET
+# pixels and turned by about PIECE_TILT radians; a stroke fades in over TOUCH_DOWN pixels and
+# out over LIFT_OFF.
+PIECE_LENGTH, PIECE_OVERLAP, PIECE_OFFSET, PIECE_TILT = (60.0, 130.0), (-4.0, 16.0), 1.0, 0.012
+TOUCH_DOWN, LIFT_OFF = 6.0, 18.0
 
 
 def hull_sample(points, directions: int = HULL_DIRECTIONS) -> np.ndarray:
@@ -185,8 +191,9 @@ def _clip(first, last, shape):
 
 
 def _draw(passes, start, end, outward, rng, weight, overshoot) -> None:
-    """One side: corner to corner, a random share of `overshoot` past each, one stroke into
-    each of the `passes` buffers, its strands and second pass away from the figure (`outward`)."""
+    """One side: corner to corner, a random share of `overshoot` past each, laid as a chain of
+    overlapping strokes (`_pieces`) into each of the `passes` buffers, its strands and second
+    pass away from the figure (`outward`)."""
     along = end - start
     length = float(np.hypot(*along))
     if length < 1.0:
@@ -195,23 +202,54 @@ def _draw(passes, start, end, outward, rng, weight, overshoot) -> None:
     across = np.asarray(outward, dtype=np.float64)
     first = start - unit * length * overshoot * rng.uniform(0.25, 1.0)
     last = end + unit * length * overshoot * rng.uniform(0.25, 1.0)
-    clipped = _clip(first, last, passes[0].shape)
+    whole = float(np.hypot(*(last - first)))
+    bow = rng.normal(0.0, 0.004) * whole  # pixels at the middle: a long stroke of the arm
+    for s_from, s_to in _pieces(whole, rng):
+        _stroke(passes, first, last, across, (s_from, s_to), bow, rng, weight)
+
+
+def _pieces(whole: float, rng) -> list:
+    """Where along a line (0..1) each of its strokes starts and ends: one stroke for every
+    PIECE_LENGTH pixels or so, each running on past the next one's start (or, now and then,
+    stopping short of it). Drawn in one piece, a long line was "perfectly straight and the same
+    width the whole way, as if drawn with a ruler or a vector tool" (a viewer, session 19): a
+    hand lays a long guide line as a few shorter strokes along one course."""
+    count = max(1, int(round(whole / rng.uniform(*PIECE_LENGTH))))
+    cuts = (np.arange(1, count) + rng.uniform(-0.3, 0.3, count - 1)) / count  # about even, not bunched
+    bounds = np.concatenate([[0.0], cuts, [1.0]])
+    pieces = []
+    for i in range(count):
+        lead = rng.uniform(*PIECE_OVERLAP) / whole if i > 0 else 0.0  # into the stroke before
+        pieces.append((max(0.0, bounds[i] - lead), bounds[i + 1]))
+    return pieces
+
+
+def _stroke(passes, first, last, across, piece, bow, rng, weight) -> None:
+    """One stroke of a line from `first` to `last`: the stretch `piece` (0..1 along the line)."""
+    s_from, s_to = piece
+    a, b = first + (last - first) * s_from, first + (last - first) * s_to
+    clipped = _clip(a, b, passes[0].shape)
     if clipped is None:
         return
-    first, last, s_from, s_to = clipped
-    span = float(np.hypot(*(last - first)))
+    a_on, b_on, t_from, t_to = clipped
+    span = float(np.hypot(*(b_on - a_on)))
+    own_length = float(np.hypot(*(b - a)))
     if span < 1.0:
         return
-    # s: where along the whole line (0 at its first end, 1 at its last), for the part on the frame.
-    s = np.linspace(s_from, s_to, max(2, int(span / STEP)))
-    whole = length * (1.0 + 2.0 * overshoot)  # about the whole line's length, for its fades
-    # Fades in and out along the line (a slow wave of random phase), and lighter at both ends,
-    # where the stick touches down and lifts off.
-    phase, waves = rng.uniform(0.0, 2.0 * math.pi), rng.uniform(0.7, 2.2)
-    pressure = np.clip(0.6 + 0.5 * np.sin(2.0 * math.pi * waves * s + phase), 0.1, 1.0)
-    ends = np.clip(np.minimum(s, 1.0 - s) * whole / 12.0, 0.0, 1.0)
-    bow = rng.normal(0.0, 0.004) * whole  # pixels at the middle: a long stroke of the arm
-    t = (s - s_from) / max(s_to - s_from, 1e-12)
+    # t: along this stroke (0 at its start, 1 at its end), for its part on the frame; s: along the line.
+    t = np.linspace(t_from, t_to, max(2, int(span / STEP)))
+    s = s_from + (s_to - s_from) * t
+    whole = float(np.hypot(*(last - first)))
+    # Fades in and out along the stroke (a slow wave of random phase), and lighter at both ends,
+    # where the stick touches down and (over a longer stretch) lifts off, drawn either way.
+    phase, waves = rng.uniform(0.0, 2.0 * math.pi), rng.uniform(0.7, 2.2) * own_length / max(whole, 1.0)
+    pressure = np.clip(0.6 + 0.5 * np.sin(2.0 * math.pi * waves * t + phase), 0.1, 1.0)
+    down, lift = (t, 1.0 - t) if rng.random() < 0.5 else (1.0 - t, t)
+    ends = np.clip(np.minimum(down * own_length / TOUCH_DOWN, lift * own_length / LIFT_OFF), 0.0, 1.0)
+    # Each stroke a little off the line's course: set down a fraction of a pixel out, and turned a
+    # little (its ends apart by up to about a pixel), so the strokes of one line do not join up.
+    tilt = rng.normal(0.0, PIECE_TILT) * own_length * (t - 0.5)
+    set_off = rng.uniform(0.0, PIECE_OFFSET)
     # A hand's line wavers a little about its course (a slow wave of a pixel or less).
     waver = WAVER * np.sin(2.0 * math.pi * s * whole / rng.uniform(40.0, 90.0) + rng.uniform(0.0, 2.0 * math.pi))
     # Not one hairline width: the stick's edge and some of its side, each strand pressed in its
@@ -221,9 +259,9 @@ def _draw(passes, start, end, outward, rng, weight, overshoot) -> None:
     for image, (offset, share) in zip(passes, PASSES):
         value = weight * share * pressure * ends * STEP * rng.uniform(0.7, 1.0)
         for strand in range(strands):
-            shift = offset + STRAND_SPACING * strand + bow * 4.0 * s * (1.0 - s) + waver
-            points = first[None, :] + (last - first)[None, :] * t[:, None] + across[None, :] * shift[:, None]
-            own = 1.0 if strand == 0 else np.clip(0.5 + 0.8 * np.sin(2.0 * math.pi * rng.uniform(1.0, 4.0) * s
+            shift = offset + STRAND_SPACING * strand + bow * 4.0 * s * (1.0 - s) + waver + tilt + set_off
+            points = a[None, :] + (b - a)[None, :] * t[:, None] + across[None, :] * shift[:, None]
+            own = 1.0 if strand == 0 else np.clip(0.5 + 0.8 * np.sin(2.0 * math.pi * rng.uniform(1.0, 4.0) * t
                                                                        + rng.uniform(0.0, 2.0 * math.pi)), 0.0, 1.0)
             # Each splat covers about a pixel; STEP apart, a line of weight w adds up to about w.
             _splat(image, points[:, 0], points[:, 1], value * own)
