@@ -15,7 +15,8 @@ hence their strands, waver and fading on figures.
 Here each line is a support line of the figure's outline on the frame (the convex hull of its
 projected points, n . p = max over the points), at directions spread round the circle from an
 angle of the figure's own; consecutive lines meet at the envelope's corners, and each is drawn
-from corner to corner and a random share further (`overshoot`), in two light passes a pixel
+from corner to corner and a random share further (`overshoot`), as a chain of a few
+overlapping strokes (a hand's long line, not a ruled one), in two light passes a pixel
 or so apart, each two to four strands wide and pressed unevenly along its length, wavering a
 little and slightly bowed as a long stroke of the arm is. Figures that overlap on the frame
 are blocked in as one. The lines are splatted along their length (cost grows with their
