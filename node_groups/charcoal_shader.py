@@ -24,8 +24,8 @@ SMUDGE = "Charcoal Smudge"
 # rebuilt. 2: the inputs' ranges come from the settings table (Stroke Angle got its range).
 # 3: Stroke Position output (strokes grain mode), Rubbed Grain and Smudge Shade inputs.
 # 4: Form Normal and Follow Form (hatching that turns with the form). 5: Flat (planes keep the angle).
-# 6: a flat face is hatched one way (no regions of the second direction on it).
-ENHANCE_VERSION = 6
+# 6: a flat face is hatched one way (no regions of the second direction on it). 7: Banding.
+ENHANCE_VERSION = 7
 SMUDGE_VERSION = 3
 
 
@@ -107,7 +107,15 @@ def enhance_spec():
     stepped = g.math("MINIMUM", g.math("DIVIDE", g.math("FLOOR", scaled, name="Step Floor"), levels, name="Step Divide"),
                      1.0, name="Step Operator", label="Step")
     picked = g.mix(g.equals(operator, 1, name="Is Curve"), powered, curve_shade, name="Pick Curve")
-    enhanced = g.mix(g.equals(operator, 2, name="Is Step"), picked, stepped, name="Enhanced Shade", label="C(N.L)")
+    # Banding: the smooth operator's tones grouped into levels + 1 (C(N.L) stepped as the step
+    # operator steps N.L), mixed in by `Banding`: the tone in planes, each hatched evenly, with
+    # a drawn edge between them rather than one smooth ramp of stroke density.
+    banded = g.math("MINIMUM", g.math("DIVIDE", g.math("FLOOR", g.math("MULTIPLY", picked, g.math(
+        "ADD", levels, 1.0, name="Band Levels Plus One"), name="Band Scale"), name="Band Floor"), levels,
+        name="Band Divide"), 1.0, name="Banded", label="C(N.L) in bands")
+    banding = g.input("Banding", **_socket("Banding"))
+    grouped = g.mix(banding, picked, banded, name="Grouped Tones")
+    enhanced = g.mix(g.equals(operator, 2, name="Is Step"), grouped, stepped, name="Enhanced Shade", label="C(N.L)")
 
     # Grain coordinates: rotate the grain position by the stroke angle; u runs along it.
     position = g.add("ShaderNodeSeparateXYZ", "Grain Position", Vector=g.input(

@@ -13,7 +13,7 @@ import math
 
 from dataclasses import asdict, fields, replace
 
-from ..textures import CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
+from ..textures import Banded, CETSpec, Gamma, Identity, Operator, PiecewiseLinear, Step, StrokeSpec, operator_from_dict
 from .settings_table import ENHANCE_NODE, FORM_PLANE_NODE, MAPPING_NODE, MATERIAL, STROKES_NODE, VARIETY_NODE, JITTER_NODE, ZOOM_NODE, table_fields
 from .settings_table import SIZE_VARIETY_NODE
 from .settings_table import TABLE_EDGE_NODE, TABLE_ENDS_NODE, TABLE_NODE, WALL_NODE, WALL_PLACE_NODE, WALL_TONE_NODE
@@ -81,6 +81,13 @@ class CharcoalSettings:
 
     # meaning -----------------------------------------------------------------------------
     def model_operator(self) -> Operator:
+        """C of the model (the enhanced stage): the operator, its tones banded by `banding`."""
+        smooth = self._smooth_operator()
+        if self.operator == "step" or self.banding == 0.0:
+            return smooth
+        return Banded(smooth, self.levels, self.banding)
+
+    def _smooth_operator(self) -> Operator:
         return {"gamma": lambda: Gamma(self.gamma), "curve": lambda: PiecewiseLinear(self.curve),
                 "step": lambda: Step(self.levels)}[self.operator]()
 
@@ -104,7 +111,8 @@ class CharcoalSettings:
         elif self.operator == "step":
             op = Gamma(2.5)
         else:
-            op = self.model_operator()
+            # Unbanded: banding animates, and the texture must not change with a socket value.
+            op = self._smooth_operator()
         return CETSpec(op, self.density, TEXTURE_SIZE, TEXTURE_SIZE, self.grain_size, self.blur, self.seed)
 
     def with_pinned_texture(self) -> "CharcoalSettings":
@@ -200,7 +208,14 @@ PRESETS = {
     # More paper left bare (0.6; at 0.7 "the box's face covered in an even, blotchy speckle": it won
     # a side-by-side from either side, session 7).
     # Unrubbed (smudge 0) against 0.25, side by side: 8 for, 7 against, 1 undecided (session 16).
-    "lightly_shaded": CharcoalSettings(gamma=1.8, paper_light=0.6, hatching=0.4, smudge=0.25),  # missile, pig
+    # Its tones banded (three levels, 0.75 of the way, edges made ragged by the tone jitter), with a
+    # gentler gamma and light strokes carried up to 0.8 of the light: toon's drawings, shown as
+    # two-file pairs against this style's and the smudged one's, were chosen 8 to 0 ("strokes carry
+    # right through the shading", the other "smooth, glowing gradients that looked digital"); this
+    # style and smudged, banded, against the smooth gamma: 6 to 1, 1 undecided, the four unchanged
+    # scenes all undecided ("hand strokes carried into the lit areas", session 19).
+    "lightly_shaded": CharcoalSettings(gamma=1.3, banding=0.75, levels=3, paper_light=0.8, tone_jitter=0.15,
+                                       hatching=0.4, smudge=0.25),  # missile, pig
     # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus). Rubbed
     # 0.6 of the way: fully rubbed, spheres read as "smooth photographic gradients with speckle on
     # top"; at 0.6 the strokes along the form show through (it won a side-by-side, session 7).
@@ -210,7 +225,9 @@ PRESETS = {
     # side by side, 6 undecided: the finer, "thin crossing hatch lines like a real stick of
     # charcoal", the broader "a soft airbrushed gradient" (session 15). Rubbed 0.4 of the way
     # against 0.6: 7 for, 6 against, 3 undecided, no pick at first glance (session 16).
-    "smudged": CharcoalSettings(gamma=1.6, paper_light=0.65, hatching=0.5, smudge=0.6, underlayer=0.45),
+    # Banded as lightly shaded is, softer (0.6 of the way, gamma 1.2), session 19.
+    "smudged": CharcoalSettings(gamma=1.2, banding=0.6, levels=3, paper_light=0.8, tone_jitter=0.15, hatching=0.5,
+                                smudge=0.6, underlayer=0.45),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
     # the toned paper itself (its sheet: STYLE_PAPER).
     # Its lights' edge made ragged by the tone jitter (a hard iso-line of the shade read as

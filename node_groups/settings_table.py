@@ -160,8 +160,12 @@ MATERIAL = (
             help="the curve operator's (x, y) points, kept in the material's Operator Curve node",
             section="Contrast Enhancement", label="Curve"),
     Setting("levels", "int", 3, hard=(1, 255), soft=(1, 8), animates=True, node=ENHANCE_NODE, socket="Levels",
-            flag="--levels", help="the step operator's number of steps", section="Contrast Enhancement",
+            flag="--levels", help="the step operator's (and banding's) number of steps", section="Contrast Enhancement",
             label="Levels"),
+    Setting("banding", "float", 0.0, hard=(0.0, 1.0), animates=True, node=ENHANCE_NODE, socket="Banding",
+            flag="--banding", help="how far the gamma or curve operator's tones are grouped into `levels` + 1 "
+            "tones, as an artist groups values into planes (0: a smooth ramp; the step operator is all bands)",
+            section="Contrast Enhancement", label="Banding"),
     Setting("texture_operator", "operator", None,
             help="the CET's operator as a dict, fixed when applied (default: the model's; gamma 2.5 for a step)"),
     Setting("grain_mode", "choice", "strokes", choices=GRAIN_MODES, flag="--grain-mode",

@@ -142,3 +142,23 @@ def test_a_long_line_is_laid_as_several_overlapping_strokes(whole):
         assert all(0.0 <= a < b <= 1.0 for a, b in pieces)
     if whole >= 1000.0:
         assert len(pieces) >= 8
+
+
+def test_the_second_pass_restates_the_line_drifting_away_from_one_end():
+    # Two parallel passes read as a ruled double line; a hand restating a line starts on the
+    # first and strays from it as it goes.
+    from charcoal.textures.construction import PASSES, _draw
+
+    rows = np.arange(200.0)[:, None]
+
+    def centre(image, x0):
+        part = image[:, x0:x0 + 60]
+        return (part * rows).sum() / part.sum()
+
+    for seed in range(6):
+        passes = [np.zeros((200, 700), dtype=np.float32) for _ in PASSES]
+        _draw(passes, np.array([100.0, 100.0]), np.array([600.0, 100.0]), (0.0, 1.0), np.random.default_rng(seed),
+              1.0, 0.0)
+        apart = [centre(passes[1], x0) - centre(passes[0], x0) for x0 in (105, 535)]
+        assert min(apart) > 0.5  # the second pass beside the first, away from the figure
+        assert abs(apart[1] - apart[0]) > 1.0  # pixels further apart at one end (at least 0.3 x RESTATED_DRIFT x 500)

@@ -390,13 +390,13 @@ def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path
 
 def test_the_open_table_is_hatched_in_the_middle_of_the_frame_and_fades_out(bpy_module, tmp_path):
     from charcoal.charcoal_addon import api
-    from charcoal.charcoal_addon.engine.ground import GROUND_TONES
+    from charcoal.charcoal_addon.engine.ground import GROUND_PAPER_LIGHT, GROUND_TONES
 
     scene, cube, sun, figure = _cube_scene(bpy_module)
     assert api.settings_of(api.add_ground(scene=scene, table_tone=0.0)).curve == GROUND_TONES
     bare = render(tmp_path, "bare", scene, samples=2)
     settings = api.settings_of(api.add_ground(scene=scene, table_tone=1.0))
-    paper_light = api.settings_of(figure).paper_light
+    paper_light = min(api.settings_of(figure).paper_light, GROUND_PAPER_LIGHT)  # the ground's
     assert (0.975, pytest.approx(0.6 * paper_light)) in [(x, y) for x, y in settings.curve]
     toned = render(tmp_path, "toned", scene, samples=2)
     x, y = _ground_points()

@@ -260,3 +260,23 @@ def test_object_grain_moves_with_the_object_screen_grain_stays(bpy_module, tmp_p
         assert moved > 0.9 and still < 0.5
     else:
         assert still > 0.9 and moved < 0.5
+
+
+def test_enhanced_stage_bands_the_operator(sphere, tmp_path):
+    """Banding groups C(N.L) into levels + 1 tones (mixed with C itself): the node graph draws
+    the model operator, bands included (away from the bands' edges, where a pixel's N.L within
+    a rounding of the edge may fall either way)."""
+    from charcoal.charcoal_addon import api
+
+    scene, obj = sphere
+    settings = paper_settings(stage="enhanced", operator="gamma", gamma=1.3, banding=0.75, levels=3)
+    api.apply([obj], settings)
+    image = render(tmp_path, "banded", scene)
+    shade, radius = n_dot_l()
+    smooth = shade.clip(0.0, 1.0) ** 1.3
+    off_edges = np.abs(smooth * 4.0 - np.round(smooth * 4.0)) > 0.03
+    inside = (radius < 0.93) & off_edges
+    expected = settings.model_operator()(shade)
+    error = np.abs(image[inside] - expected[inside]) * 255
+    assert error.max() <= 2.0, f"max error {error.max():.2f}/255"
+    assert np.abs(expected[inside] - smooth[inside]).max() > 0.15  # the bands are there to find (0.75 x 0.25 at most)

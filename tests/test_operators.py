@@ -5,10 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from charcoal.textures import Gamma, Identity, PiecewiseLinear, Step, operator_from_dict
+from charcoal.textures import Banded, Gamma, Identity, PiecewiseLinear, Step, operator_from_dict
 
 XS = np.linspace(0.0, 1.0, 1001)
-ALL = [Identity(), Gamma(1.5), Gamma(3.5), Gamma(0.5), PiecewiseLinear(((0, 0), (0.4, 0.1), (0.8, 0.5), (1, 1))), Step(1), Step(4)]
+ALL = [Identity(), Gamma(1.5), Gamma(3.5), Gamma(0.5), PiecewiseLinear(((0, 0), (0.4, 0.1), (0.8, 0.5), (1, 1))), Step(1), Step(4),
+       Banded(Gamma(1.3), 3, 0.75), Banded(PiecewiseLinear(((0, 0), (0.5, 0.2), (1, 1))), 2, 1.0)]
 
 
 @pytest.mark.parametrize("op", ALL, ids=lambda o: o.label)
@@ -56,6 +57,19 @@ def test_step_gives_levels_plus_one_flat_tones():
     assert Step(1)(np.array([0.49, 0.5])).tolist() == [0.0, 1.0]
 
 
+def test_banding_groups_the_operators_tones_into_levels():
+    # amount 1: the step of C (levels + 1 tones); 0: C itself; between, a mix of the two, so
+    # each band keeps a little of the shading within it.
+    smooth = Gamma(1.3)
+    assert np.array_equal(Banded(smooth, 3, 0.0)(XS), smooth(XS))
+    assert np.allclose(Banded(smooth, 3, 1.0)(XS), Step(3)(smooth(XS)))
+    assert sorted(set(np.round(Banded(smooth, 3, 1.0)(XS), 9))) == pytest.approx([0, 1 / 3, 2 / 3, 1])
+    half = Banded(smooth, 3, 0.5)(XS)
+    assert np.allclose(half, 0.5 * smooth(XS) + 0.5 * Step(3)(smooth(XS)))
+    jumps = np.diff(half)
+    assert (jumps > 0.1).sum() == 3  # one drawn edge between neighbouring bands
+
+
 @pytest.mark.parametrize(
     "make, name",
     [
@@ -77,6 +91,10 @@ def test_step_gives_levels_plus_one_flat_tones():
         (lambda: Step(-2), "levels"),
         (lambda: Step(2.5), "levels"),
         (lambda: Step(True), "levels"),
+        (lambda: Banded(Gamma(1.3), 3, 1.5), "amount"),
+        (lambda: Banded(Gamma(1.3), 0, 0.5), "levels"),
+        (lambda: Banded("gamma", 3, 0.5), "base"),
+        (lambda: Banded(Banded(Gamma(1.3)), 3, 0.5), "base"),
     ],
 )
 def test_invalid_parameters_name_the_parameter_and_range(make, name):

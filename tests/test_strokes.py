@@ -354,7 +354,10 @@ def test_the_underlayer_greys_the_gaps_between_the_strokes_in_the_darks(lit_sphe
     from charcoal.charcoal_addon import api
 
     scene, obj, sun = lit_sphere
-    mat = api.apply([obj], preset="lightly_shaded", light="sun", sun=sun.name, underlayer=0.0)
+    # The smooth tone (unbanded): in the banded style's darkest band every stroke is drawn, so
+    # there are no gaps for the underlayer to grey.
+    mat = api.apply([obj], preset="lightly_shaded", light="sun", sun=sun.name, underlayer=0.0, banding=0.0,
+                    gamma=1.8, paper_light=0.6, tone_jitter=0.0)
     api.configure(mat, stage="enhanced")
     enhanced = render(tmp_path, "enhanced", scene)
     api.configure(mat, stage="final")

@@ -14,6 +14,7 @@ from .bank import Bank, BankEntry, CETSpec, PaperSpec, StrokeSpec, build_bank, d
 from .cet import cet
 from .operators import (
     OPERATOR_KINDS,
+    Banded,
     Gamma,
     Identity,
     Operator,
@@ -27,7 +28,7 @@ from .png import read_png16, write_png16
 from .sheet import PAPER_COLOURS, PAPER_TYPES, SheetSpec, sheet_relief, sheet_tooth
 
 __all__ = [
-    "Operator", "Gamma", "PiecewiseLinear", "Step", "Identity", "OPERATOR_KINDS",
+    "Operator", "Gamma", "PiecewiseLinear", "Step", "Banded", "Identity", "OPERATOR_KINDS",
     "operator_from_dict", "cet", "strokes", "paper", "CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry",
     "build_bank", "default_specs", "ensure_texture", "spec_from_dict", "read_png16", "write_png16",
     "SheetSpec", "sheet_relief", "sheet_tooth", "PAPER_TYPES", "PAPER_COLOURS",

@@ -16,9 +16,10 @@ Here each line is a support line of the figure's outline on the frame (the conve
 projected points, n . p = max over the points), at directions spread round the circle from an
 angle of the figure's own; consecutive lines meet at the envelope's corners, and each is drawn
 from corner to corner and a random share further (`overshoot`), as a chain of a few
-overlapping strokes (a hand's long line, not a ruled one), in two light passes a pixel
-or so apart, each two to four strands wide and pressed unevenly along its length, wavering a
-little and slightly bowed as a long stroke of the arm is. Figures that overlap on the frame
+overlapping strokes (a hand's long line, not a ruled one), in two light passes (the second
+restating the line from one end and straying from it as it goes), each two to four strands
+wide and pressed unevenly along its length, wavering a little and bowed as a long stroke of
+the arm is. Figures that overlap on the frame
 are blocked in as one. The lines are splatted along their length (cost grows with their
 length, not with the frame), so they can be redrawn whenever the camera moves.
 
@@ -50,9 +51,11 @@ WAVER = 0.6  # pixels: how far a line strays from its course, slowly
 # A line is laid as strokes of PIECE_LENGTH pixels or so, each running PIECE_OVERLAP pixels
 # into the one before (a negative overlap: a gap), set off its course by up to PIECE_OFFSET
 # pixels and turned by about PIECE_TILT radians; a stroke fades in over TOUCH_DOWN pixels and
-# out over LIFT_OFF.
-PIECE_LENGTH, PIECE_OVERLAP, PIECE_OFFSET, PIECE_TILT = (60.0, 130.0), (-4.0, 16.0), 1.0, 0.012
-TOUCH_DOWN, LIFT_OFF = 6.0, 18.0
+# out over LIFT_OFF. (Turned by 0.012 and fading over 6 and 18 pixels, a viewer still saw
+# "dead straight, the same width and grey from end to end, no tapering", session 19.)
+PIECE_LENGTH, PIECE_OVERLAP, PIECE_OFFSET, PIECE_TILT = (60.0, 130.0), (-4.0, 16.0), 1.0, 0.025
+TOUCH_DOWN, LIFT_OFF = 10.0, 35.0
+RESTATED_DRIFT = 0.015  # how far the second pass strays from the first by its far end, at most (a share of the line)
 
 
 def hull_sample(points, directions: int = HULL_DIRECTIONS) -> np.ndarray:
@@ -204,9 +207,13 @@ def _draw(passes, start, end, outward, rng, weight, overshoot) -> None:
     first = start - unit * length * overshoot * rng.uniform(0.25, 1.0)
     last = end + unit * length * overshoot * rng.uniform(0.25, 1.0)
     whole = float(np.hypot(*(last - first)))
-    bow = rng.normal(0.0, 0.004) * whole  # pixels at the middle: a long stroke of the arm
+    bow = rng.normal(0.0, 0.01) * whole  # pixels at the middle: a long stroke of the arm
+    # The second pass restates the line from one end, drifting away from the first as it goes
+    # (a parallel second pass read as a ruled double line).
+    drift = rng.uniform(0.3, 1.0) * RESTATED_DRIFT * whole
+    from_start = bool(rng.random() < 0.5)
     for s_from, s_to in _pieces(whole, rng):
-        _stroke(passes, first, last, across, (s_from, s_to), bow, rng, weight)
+        _stroke(passes, first, last, across, (s_from, s_to), bow, rng, weight, (drift, from_start))
 
 
 def _pieces(whole: float, rng) -> list:
@@ -225,7 +232,7 @@ def _pieces(whole: float, rng) -> list:
     return pieces
 
 
-def _stroke(passes, first, last, across, piece, bow, rng, weight) -> None:
+def _stroke(passes, first, last, across, piece, bow, rng, weight, restated) -> None:
     """One stroke of a line from `first` to `last`: the stretch `piece` (0..1 along the line)."""
     s_from, s_to = piece
     a, b = first + (last - first) * s_from, first + (last - first) * s_to
@@ -257,10 +264,12 @@ def _stroke(passes, first, last, across, piece, bow, rng, weight) -> None:
     # own places, so the line thickens and thins along its length (viewers of the first lines:
     # "ruler-straight and the same thin width all along, more like thin pencil than charcoal").
     strands = int(rng.integers(FEWEST_STRANDS, MOST_STRANDS + 1))
-    for image, (offset, share) in zip(passes, PASSES):
+    drift, from_start = restated
+    for index, (image, (offset, share)) in enumerate(zip(passes, PASSES)):
         value = weight * share * pressure * ends * STEP * rng.uniform(0.7, 1.0)
+        away = drift * (s if from_start else 1.0 - s) if index else 0.0
         for strand in range(strands):
-            shift = offset + STRAND_SPACING * strand + bow * 4.0 * s * (1.0 - s) + waver + tilt + set_off
+            shift = offset + STRAND_SPACING * strand + bow * 4.0 * s * (1.0 - s) + waver + tilt + set_off + away
             points = a[None, :] + (b - a)[None, :] * t[:, None] + across[None, :] * shift[:, None]
             own = 1.0 if strand == 0 else np.clip(0.5 + 0.8 * np.sin(2.0 * math.pi * rng.uniform(1.0, 4.0) * t
                                                                        + rng.uniform(0.0, 2.0 * math.pi)), 0.0, 1.0)
@@ -268,7 +277,7 @@ def _stroke(passes, first, last, across, piece, bow, rng, weight) -> None:
             _splat(image, points[:, 0], points[:, 1], value * own)
 
 
-def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.5, overshoot: float = 0.35,
+def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.5, overshoot: float = 0.25,
              sides: tuple = (5, 8), keys=None) -> np.ndarray:
     """The darkness (0..1, float32, (height, width), row 0 at the top of the frame) of the
     construction lines of `figures`: one (N, 2) array of frame pixels (x right, y down) per

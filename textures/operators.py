@@ -24,6 +24,7 @@ __all__ = [
     "Gamma",
     "PiecewiseLinear",
     "Step",
+    "Banded",
     "Identity",
     "operator_from_dict",
     "OPERATOR_KINDS",
@@ -208,7 +209,42 @@ class Step(Operator):
         return f"step{self.levels}"
 
 
-OPERATOR_KINDS = {cls.kind: cls for cls in (Identity, Gamma, PiecewiseLinear, Step)}
+@dataclass(frozen=True)
+class Banded(Operator):
+    """A smooth operator's tones grouped into bands: y = (1 - amount) C(x) + amount S(C(x)), S
+    the step of `levels` steps. An artist groups values into a few planes (light, half tone,
+    shadow), each laid evenly, rather than following every change of the shade; `amount` 1 is
+    all bands, 0 the operator itself. Monotone, as both parts are."""
+
+    base: Operator = None
+    levels: int = 3
+    amount: float = 0.5
+    kind = "banded"
+
+    def __post_init__(self):
+        if isinstance(self.base, dict):
+            object.__setattr__(self, "base", operator_from_dict(self.base))
+        if not isinstance(self.base, Operator) or isinstance(self.base, Banded):
+            raise ValueError(f"base must be an operator (not itself banded), got {self.base!r}")
+        object.__setattr__(self, "levels", Step(self.levels).levels)
+        amount = _finite_number("amount", self.amount)
+        if not 0.0 <= amount <= 1.0:
+            raise ValueError(f"amount must be in [0, 1], got {self.amount!r}")
+        object.__setattr__(self, "amount", amount)
+
+    def _apply(self, x):
+        y = self.base.apply_unit(x.copy())
+        return ((1.0 - self.amount) * y + self.amount * Step(self.levels).apply_unit(y)).astype(x.dtype, copy=False)
+
+    def to_dict(self):
+        return {"kind": self.kind, "base": self.base.to_dict(), "levels": self.levels, "amount": self.amount}
+
+    @property
+    def label(self):
+        return f"{self.base.label}-bands{self.levels}x{self.amount:g}"
+
+
+OPERATOR_KINDS = {cls.kind: cls for cls in (Identity, Gamma, PiecewiseLinear, Step, Banded)}
 
 
 def operator_from_dict(data: dict) -> Operator:

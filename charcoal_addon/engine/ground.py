@@ -56,8 +56,10 @@ GROUND_MARK_LENGTH = 40.0
 # The most paper light a ground takes from its figures' style: the open table's bare paper is
 # held a hair under shade 1 here and there (its lamps' sampling), which a paper light of 1 (toon)
 # drew as faint strokes over the whole far table, "short marks scattered in the empty paper" (14% of
-# it; 3% at 0.9, under 1% at 0.75; the other styles draw up to 0.55-0.65).
-GROUND_PAPER_LIGHT = 0.75
+# it; 3% at 0.9, under 1% at 0.75). 0.6, lightly shaded's own (the others 0.55-0.65) before it
+# and smudged were banded with light strokes up to 0.8: at 0.75 their open table's fade reached
+# the frame's corners, at 0.65 it left faint marks (3/255) past the fade (session 19).
+GROUND_PAPER_LIGHT = 0.6
 GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
@@ -265,8 +267,9 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0, table
     # for the open ground (its lightest row still carries grains), so it would grain the whole
     # background.
     paper_light = min(settings.paper_light, GROUND_PAPER_LIGHT)
+    # Its tones are already flat steps: no banding on top (it would move the table's own tone).
     settings = settings.updated(grain_mode="strokes", operator="curve", curve=ground_tones(table_tone, paper_light),
-                                paper_light=paper_light, tone_jitter=GROUND_JITTER,
+                                banding=0.0, paper_light=paper_light, tone_jitter=GROUND_JITTER,
                                 hatching=0.0, underlayer=0.0, direction_variety=0.0, follow_form=0.0,
                                 stroke_angle=GROUND_STROKE_ANGLE, mark_length=GROUND_MARK_LENGTH)
     edge = table_edge(scene, objects, low) if table_line > 0 or wall > 0 else None
