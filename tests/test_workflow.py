@@ -97,6 +97,12 @@ def test_panels_poll_and_draw(addon):
             assert wanted in names, wanted
     api.configure(mat, operator="gamma")
     assert '["charcoal_gamma"]' in [c[1][0] for c in draw(panels.CHARCOAL_PT_view3d, context) if c[0] == "prop"]
+    # The levels show for the step operator and for a banded smooth one; banding for a smooth one.
+    for changes, levels, banding in (({"banding": 0.0}, False, True), ({"banding": 0.5}, True, True),
+                                     ({"operator": "step"}, True, False)):
+        api.configure(mat, **changes)
+        shown = [c[1][0] for c in draw(panels.CHARCOAL_PT_view3d, context) if c[0] == "prop"]
+        assert ('["charcoal_levels"]' in shown, '["charcoal_banding"]' in shown) == (levels, banding), changes
     bpy.context.view_layer.objects.active = None
     assert not panels.CHARCOAL_PT_view3d.poll(bpy.context)
 

@@ -13,7 +13,7 @@ from .properties import PAPER_FIELDS
 
 # A setting shown only where it matters: operator parameters for their operator, the UV map
 # for UV grain.
-_SHOWN_WHEN = {"gamma": ("operator", "gamma"), "levels": ("operator", "step"), "curve": ("operator", "curve"),
+_SHOWN_WHEN = {"gamma": ("operator", "gamma"), "curve": ("operator", "curve"),
                "uv_map": ("grain_space", "uv"),
                # the paper's CET only in its own grain mode, the strokes' settings in theirs
                **{name: ("grain_mode", "paper") for name in ("density", "grain_size", "blur", "stroke_length",
@@ -23,9 +23,16 @@ _SHOWN_WHEN = {"gamma": ("operator", "gamma"), "levels": ("operator", "step"), "
                                                                "smudge_depth")}}
 
 
+# Shown on a condition of two settings: the levels for the step operator and for banding, which
+# groups a smooth operator's tones into them; banding for a smooth operator only.
+_SHOWN_IF = {"levels": lambda s: s.operator == "step" or s.banding > 0.0, "banding": lambda s: s.operator != "step"}
+
+
 def _draw_row(layout, context, material, settings, row) -> None:
     when = _SHOWN_WHEN.get(row.name)
     if when and getattr(settings, when[0]) != when[1]:
+        return
+    if row.name in _SHOWN_IF and not _SHOWN_IF[row.name](settings):
         return
     if row.animates:  # the material's custom property itself: its decorator keys it
         layout.prop(material, f'["{row.key}"]', text=row.label, slider=row.hard == (0.0, 1.0))
