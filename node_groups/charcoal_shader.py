@@ -91,6 +91,14 @@ def _form_angle(g: Graph, angle):
     return g.math("SUBTRACT", turned, crossing, name="Form Angle"), one_way
 
 
+def _step(g: Graph, x, steps, prefix: str, name: str, label: str):
+    """min(floor(x (levels + 1)) / levels, 1): levels + 1 flat tones (textures.operators.Step).
+    steps: (levels, levels + 1), shared by the step operator and the bands."""
+    levels, levels_plus_one = steps
+    floor = g.math("FLOOR", g.math("MULTIPLY", x, levels_plus_one, name=f"{prefix} Scale"), name=f"{prefix} Floor")
+    return g.math("MINIMUM", g.math("DIVIDE", floor, levels, name=f"{prefix} Divide"), 1.0, name=name, label=label)
+
+
 def enhance_spec():
     g = Graph(ENHANCE, version=ENHANCE_VERSION, description="Contrast enhanced shade and CET lookup")
     shade = g.clamp(g.input("Shade", default=0.5, min=0.0, max=1.0, description="Diffuse shade N.L"),
@@ -103,16 +111,13 @@ def enhance_spec():
 
     # The three operators; all are cheap, so choosing one is a socket value, not a relink.
     powered = g.math("POWER", shade, gamma, name="Gamma Operator", label="x^gamma")
-    scaled = g.math("MULTIPLY", shade, g.math("ADD", levels, 1.0, name="Levels Plus One"), name="Step Scale")
-    stepped = g.math("MINIMUM", g.math("DIVIDE", g.math("FLOOR", scaled, name="Step Floor"), levels, name="Step Divide"),
-                     1.0, name="Step Operator", label="Step")
+    steps = (levels, g.math("ADD", levels, 1.0, name="Levels Plus One"))
+    stepped = _step(g, shade, steps, "Step", name="Step Operator", label="Step")
     picked = g.mix(g.equals(operator, 1, name="Is Curve"), powered, curve_shade, name="Pick Curve")
     # Banding: the smooth operator's tones grouped into levels + 1 (C(N.L) stepped as the step
     # operator steps N.L), mixed in by `Banding`: the tone in planes, each hatched evenly, with
     # a drawn edge between them rather than one smooth ramp of stroke density.
-    banded = g.math("MINIMUM", g.math("DIVIDE", g.math("FLOOR", g.math("MULTIPLY", picked, g.math(
-        "ADD", levels, 1.0, name="Band Levels Plus One"), name="Band Scale"), name="Band Floor"), levels,
-        name="Band Divide"), 1.0, name="Banded", label="C(N.L) in bands")
+    banded = _step(g, picked, steps, "Band", name="Banded", label="C(N.L) in bands")
     banding = g.input("Banding", **_socket("Banding"))
     grouped = g.mix(banding, picked, banded, name="Grouped Tones")
     enhanced = g.mix(g.equals(operator, 2, name="Is Step"), grouped, stepped, name="Enhanced Shade", label="C(N.L)")
