@@ -453,3 +453,25 @@ def test_a_framed_camera_sees_the_whole_ground(bpy_module):
     depths = [(ground.matrix_world @ v.co - camera.matrix_world.translation).dot(forward) for v in ground.data.vertices]
     assert max(depths) < camera.data.clip_end, (max(depths), camera.data.clip_end)
     assert camera.data.clip_start < 0.05 * (camera.matrix_world.translation - sphere.location).length
+
+
+def test_a_smudged_figures_cast_shadow_is_hatched_not_rubbed(bpy_module, tmp_path):
+    """The ground takes at most GROUND_SMUDGE of its figures' smudge: the smudged style's cast
+    shadow keeps separate strokes with paper between them (rubbed at the figure's 0.6 it read as
+    "a soft, airbrushed grey halo")."""
+    from charcoal.charcoal_addon import api
+    from charcoal.charcoal_addon.engine.ground import GROUND_SMUDGE
+
+    scene, cube, sun, figure = _cube_scene(bpy_module, preset="smudged")
+    assert api.settings_of(figure).smudge > GROUND_SMUDGE
+    ground_material = api.add_ground(scene=scene, table_tone=0.0)
+    assert api.settings_of(ground_material).smudge == GROUND_SMUDGE
+    drawn = render(tmp_path, "ground", scene, samples=2)
+    x, y = _ground_points()
+    outside = (np.abs(x) > 1.06) | (np.abs(y) > 1.06)
+    core = (_in_cube_shadow(x, y, -1.0) & outside & _in_cube_shadow(x, y, -1.0, half=0.8)
+            & (np.maximum(np.abs(x), np.abs(y)) > 1.3))
+    assert core.sum() > 200
+    # Strokes with paper between them: some of the core is nearly paper, some heavy charcoal.
+    light_share = (drawn[core] > 0.8).mean()
+    assert light_share > 0.2, light_share

@@ -60,6 +60,12 @@ GROUND_MARK_LENGTH = 40.0
 # and smudged were banded with light strokes up to 0.8: at 0.75 their open table's fade reached
 # the frame's corners, at 0.65 it left faint marks (3/255) past the fade (session 19).
 GROUND_PAPER_LIGHT = 0.6
+# The most smudge a ground takes from its figures' style: a table and its cast shadows are hatched,
+# not rubbed. Rubbed as the smudged style's figures are (0.6), the bowl's cast shadow and the
+# table tone behind it read as "a soft, airbrushed grey halo with hatching laid on top"; at 0.2
+# two viewers shown two-file pairs chose the hatched ground 4 to 0 ("separate strokes with paper
+# between them" against "softened into an even grey", session 20).
+GROUND_SMUDGE = 0.2
 GROUND_JITTER = 0.04  # how ragged a shadow's edge is (more cuts it into bars of the jitter's strokes)
 # The table line: how far behind the figures' back (in figure radii) and half its width (pixels).
 TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
@@ -261,8 +267,9 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0, table
     # rendered penumbra. So three flat tones with steep steps (GROUND_TONES), their edges made
     # ragged by the tone jitter; no cross-hatching, no per-object turn, no turn with the form
     # (a flat ground's normal, seen from above, would turn every stroke level: viewers saw
-    # "stacked horizontal rectangular smears"), and no underlayer: its broad, soft field under
-    # the hatching read, in a cow's cast shadow, as "a smooth airbrushed grey with no strokes".
+    # "stacked horizontal rectangular smears"), no underlayer (its broad, soft field under the
+    # hatching read, in a cow's cast shadow, as "a smooth airbrushed grey with no strokes") and
+    # little rubbing (GROUND_SMUDGE).
     # Always strokes, whatever the figures' grain mode: the paper's exact lookup has no bare paper
     # for the open ground (its lightest row still carries grains), so it would grain the whole
     # background.
@@ -270,6 +277,7 @@ def add(scene, objects, settings, contact: float, table_line: float = 0.0, table
     # Its tones are already flat steps: no banding on top (it would move the table's own tone).
     settings = settings.updated(grain_mode="strokes", operator="curve", curve=ground_tones(table_tone, paper_light),
                                 banding=0.0, paper_light=paper_light, tone_jitter=GROUND_JITTER,
+                                smudge=min(settings.smudge, GROUND_SMUDGE),
                                 hatching=0.0, underlayer=0.0, direction_variety=0.0, follow_form=0.0,
                                 stroke_angle=GROUND_STROKE_ANGLE, mark_length=GROUND_MARK_LENGTH)
     edge = table_edge(scene, objects, low) if table_line > 0 or wall > 0 else None
