@@ -30,6 +30,12 @@ def _in_cube_shadow(x, y, z, half=1.0):
     return (far >= np.maximum(near, 0.0))
 
 
+def _shadow_core(x, y):
+    """Ground points deep in the cube's cast shadow (that of a cube of 0.8 of its size) and off
+    its foot: strokes there are the cast shadow's, not its soft edge's or the contact shadow's."""
+    return _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
+
+
 def _clear_of_the_shadow(x, y):
     """Ground points out of the cube's cast shadow even with the cube grown by 0.3 each way (so
     off its soft edge and the contact shadow at its foot too)."""
@@ -87,7 +93,7 @@ def test_the_ground_draws_the_cast_and_contact_shadow_and_nothing_else(bpy_modul
     assert far.sum() > 2000
     assert (np.abs(drawn[far] - bare[far]) <= 2 / 255).mean() >= 0.97
     # The cast shadow (its core, off the cube's foot) is drawn: dark, with strokes in it.
-    core = shadow & _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
+    core = shadow & _shadow_core(x, y)
     assert core.sum() > 200
     assert 1.0 - drawn[core].mean() > 0.25
     # Marks and paper between them, not a flat CG shadow: hatched, with no underlayer greying the
@@ -120,7 +126,7 @@ def test_a_ground_under_the_papers_exact_lookup(bpy_module, tmp_path):
     drawn = render(tmp_path, "paper_ground", scene, samples=2)
     x, y = _ground_points()
     outside = (np.abs(x) > 1.06) | (np.abs(y) > 1.06)
-    core = outside & _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
+    core = outside & _shadow_core(x, y)
     far = outside & _clear_of_the_shadow(x, y) & (np.hypot(x, y) > 2.2)
     assert core.sum() > 200 and far.sum() > 2000
     assert (np.abs(drawn[far] - bare[far]) <= 2 / 255).mean() >= 0.97  # open ground: paper
@@ -409,7 +415,7 @@ def test_the_open_table_is_hatched_in_the_middle_of_the_frame_and_fades_out(bpy_
     assert 0.05 < marked < 0.7  # strokes with paper between them, not a grey fill
     assert np.abs(toned[edge] - bare[edge]).max() <= 2 / 255
     # It never lightens: the cast shadow keeps its tones.
-    shadow = _in_cube_shadow(x, y, -1.0, half=0.8) & (np.maximum(np.abs(x), np.abs(y)) > 1.3)
+    shadow = _shadow_core(x, y)
     assert toned[shadow].mean() <= bare[shadow].mean() + 0.01
     with pytest.raises(api.CharcoalError, match="table_tone"):
         api.add_ground(scene=scene, table_tone=1.5)
@@ -467,11 +473,8 @@ def test_a_smudged_figures_cast_shadow_is_hatched_not_rubbed(bpy_module, tmp_pat
     ground_material = api.add_ground(scene=scene, table_tone=0.0)
     assert api.settings_of(ground_material).smudge == GROUND_SMUDGE
     drawn = render(tmp_path, "ground", scene, samples=2)
-    x, y = _ground_points()
-    outside = (np.abs(x) > 1.06) | (np.abs(y) > 1.06)
-    core = (_in_cube_shadow(x, y, -1.0) & outside & _in_cube_shadow(x, y, -1.0, half=0.8)
-            & (np.maximum(np.abs(x), np.abs(y)) > 1.3))
+    core = _shadow_core(*_ground_points())
     assert core.sum() > 200
-    # Strokes with paper between them: some of the core is nearly paper, some heavy charcoal.
+    # Strokes with paper between them: a share of the core is nearly paper.
     light_share = (drawn[core] > 0.8).mean()
     assert light_share > 0.2, light_share
