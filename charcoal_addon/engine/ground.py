@@ -40,6 +40,8 @@ SIZE = 60.0
 # both, where they meet, the darkest.
 # Narrow steps: a soft penumbra over a wide step was drawn as sparse marks (part of what viewers
 # called "an airbrush-style dot spray" at a shadow's end; the rest is the soft lamps' sampling noise).
+# The cast or contact shadow alone at 0.2 lost two-file pairs 0 to 7 ("a dark oval with a smooth,
+# hard edge, like a digital fill"), at 0.4 1 to 8 ("pale with only stray marks", session 20).
 GROUND_TONES = ((0.0, 0.05), (0.32, 0.05), (0.35, 0.3), (0.635, 0.3), (0.655, 1.0), (1.0, 1.0))
 # Degrees from the picture's horizontal. Laid on the table, the strokes fan out towards a
 # vanishing point (viewers: "radiate from a point"), yet at 8 degrees, with the table tone drawn
@@ -47,11 +49,13 @@ GROUND_TONES = ((0.0, 0.05), (0.32, 0.05), (0.35, 0.3), (0.635, 0.3), (0.655, 1.
 # figures as floating on a blank table: 20 degrees and the wide table tone won 16 of 16 (session 14).
 # Level strokes (0 degrees: lines parallel to the picture do not converge) lost 14 of 14 decided
 # side-by-sides to the fan (session 16): "flat, evenly spaced horizontal dashes that look stamped",
-# "a scan-line texture"; the fan read as "strokes swung by a hand".
+# "a scan-line texture"; the fan read as "strokes swung by a hand". As two-file pairs (session 20):
+# 10 degrees lost 0 to 14 ("even horizontal banding like a filter's scanlines"), 30 lost 2 to 5.
 GROUND_STROKE_ANGLE = 20.0
 # Longer strokes than the figures' (texels): the table laid with a hand's repeated sweep. At the
 # figures' 18 viewers saw "the same short dashes at the same angle, as if stamped"; at 40 the longer
-# strokes won four side-by-sides of four ("the way a hand repeats a motion", session 12).
+# strokes won four side-by-sides of four ("the way a hand repeats a motion", session 12). At 26, as
+# two-file pairs: 2 for, 3 against, 11 undecided (session 20).
 GROUND_MARK_LENGTH = 40.0
 # The most paper light a ground takes from its figures' style: the open table's bare paper is
 # held a hair under shade 1 here and there (its lamps' sampling), which a paper light of 1 (toon)
@@ -95,7 +99,8 @@ def ground_tones(table_tone: float, paper_light: float) -> tuple:
     return GROUND_TONES[:4] + ((0.655, table), (toned_to, table), (bare_from, 1.0), (1.0, 1.0))
 # Radians: the overhead light's spread, how far the contact shadow reaches. Narrow: at 0.8 the
 # contact shadow's wide penumbra ended in "a wide spray of loose dots" (the steps of GROUND_TONES
-# over a slow gradient); 0.25 won a side-by-side comparison on two scenes (session 7).
+# over a slow gradient); 0.25 won a side-by-side comparison on two scenes (session 7). At 0.08
+# (crisper contact crescents) two-file pairs were 16 of 16 undecided (session 20).
 CONTACT_ANGLE = 0.25
 
 
