@@ -11,27 +11,24 @@ from .operators import active_charcoal_material
 from .properties import PAPER_FIELDS
 
 
-# A setting shown only where it matters: operator parameters for their operator, the UV map
-# for UV grain.
-_SHOWN_WHEN = {"gamma": ("operator", "gamma"), "curve": ("operator", "curve"),
-               "uv_map": ("grain_space", "uv"),
-               # the paper's CET only in its own grain mode, the strokes' settings in theirs
-               **{name: ("grain_mode", "paper") for name in ("density", "grain_size", "blur", "stroke_length",
-                                                              "grain_jitter")},
-               **{name: ("grain_mode", "strokes") for name in ("stroke_density", "mark_length", "mark_width",
-                                                               "paper_light", "darkest", "hatching", "softness",
-                                                               "smudge_depth")}}
+def _when(name: str, value):
+    return lambda settings: getattr(settings, name) == value
 
 
-# Shown on a condition of two settings: the levels for the step operator and for banding, which
-# groups a smooth operator's tones into them; banding for a smooth operator only.
-_SHOWN_IF = {"levels": lambda s: s.operator == "step" or s.banding > 0.0, "banding": lambda s: s.operator != "step"}
+# A setting shown only where it matters: operator parameters for their operator (the levels for
+# the step and for banding, which groups a smooth operator's tones into them; banding for a
+# smooth operator only), the UV map for UV grain, each grain mode's settings in that mode.
+_SHOWN_IF = {"gamma": _when("operator", "gamma"), "curve": _when("operator", "curve"),
+             "levels": lambda s: s.operator == "step" or s.banding > 0.0, "banding": lambda s: s.operator != "step",
+             "uv_map": _when("grain_space", "uv"),
+             **{name: _when("grain_mode", "paper") for name in ("density", "grain_size", "blur", "stroke_length",
+                                                                 "grain_jitter")},
+             **{name: _when("grain_mode", "strokes") for name in ("stroke_density", "mark_length", "mark_width",
+                                                                  "paper_light", "darkest", "hatching", "softness",
+                                                                  "smudge_depth")}}
 
 
 def _draw_row(layout, context, material, settings, row) -> None:
-    when = _SHOWN_WHEN.get(row.name)
-    if when and getattr(settings, when[0]) != when[1]:
-        return
     if row.name in _SHOWN_IF and not _SHOWN_IF[row.name](settings):
         return
     if row.animates:  # the material's custom property itself: its decorator keys it
