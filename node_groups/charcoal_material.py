@@ -45,6 +45,10 @@ NOISE_NODE = "Stroke Regions"
 OUTPUT_NODE = "Material Output"
 # How far (in half-widths of the line) a ground's table line wavers, and how far it bows.
 TABLE_WAVER, TABLE_BOW = 1.5, 2.0
+# The table line's pressure along its length: a x sin + b x sin + c (clamped to 0..1), two swells
+# of different lengths; with these about a sixth of the line is lifted off and a third pressed fully.
+TABLE_SWELL = (0.45, 0.35, 0.6)
+TABLE_FADE_IN = 0.18  # the share of the frame over which the line comes in from the side it runs off
 # The smoothed shading normal a Geometry Nodes modifier writes (object space), if any.
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
 # Faces the Charcoal Form modifier found flat (1; 0 curved, and where there is no modifier).
@@ -313,10 +317,17 @@ def _table_line(g: Graph, table, weight, wobble):
     across = g.math("ABSOLUTE", g.math("SUBTRACT", wavered, TABLE_WAVER / 2, name="Table Line Centred"),
                     name="Table Line Across")
     on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
-    # Pressed harder and lighter along its length (a slow swell), and by the jitter's strokes.
-    swell = g.math("MULTIPLY_ADD", g.math("SINE", g.math("MULTIPLY_ADD", side, 11.0, g.math(
-        "MULTIPLY", placed, 2.0, name="Table Swell Place"), name="Table Swell Phase"), name="Table Swell Wave"),
-        0.3, 0.7, name="Table Swell")
+    # Lost and found along its length: two slow swells of the hand's pressure, which together lift
+    # the stick off in stretches (TABLE_LOST of the line or so) and press it hardest in others, and
+    # the jitter's strokes. (Swelling only between 0.4 and 1, it read as "the same weight from edge
+    # to edge, level and unchanging", session 21.)
+    slow = g.math("SINE", g.math("MULTIPLY_ADD", side, 11.0, g.math("MULTIPLY", placed, 2.0, name="Table Swell Place"),
+                                 name="Table Swell Phase"), name="Table Swell Wave")
+    slower = g.math("SINE", g.math("MULTIPLY_ADD", side, 4.3, g.math("MULTIPLY", placed, 3.1, name="Table Swell Place 2"),
+                                   name="Table Swell Phase 2"), name="Table Swell Wave 2")
+    swell = g.clamp(g.math("MULTIPLY_ADD", slow, TABLE_SWELL[0], g.math("MULTIPLY_ADD", slower, TABLE_SWELL[1],
+                                                                         TABLE_SWELL[2], name="Table Swell Slower"),
+                           name="Table Swell Sum"), name="Table Swell")
     pressure = g.math("MULTIPLY", g.clamp(g.math("MULTIPLY_ADD", wobble, 1.8, -0.1, name="Table Line Pressure"),
                                           name="Table Pressure"), swell, name="Table Pressed")
     # Off the sheet on one side; lifted raggedly before the other.
@@ -325,6 +336,11 @@ def _table_line(g: Graph, table, weight, wobble):
                                                                             name="Table End Waver"), name="Table End Shift")
     kept = g.clamp(g.math("MULTIPLY", g.math("SUBTRACT", ends["Y"], g.math("ADD", from_start, end, name="Table End"),
                                              name="Table Left To Lift"), 9.0, name="Table Line End"), name="Table Kept")
+    # Comes in from nothing at the side it runs off (over TABLE_FADE_IN of the frame, raggedly): at
+    # full weight to the sheet's edge it "crosses the whole page" like a rendered horizon.
+    fade_in = g.clamp(g.math("MULTIPLY_ADD", from_start, 1.0 / TABLE_FADE_IN, g.math(
+        "MULTIPLY_ADD", wobble, -0.4, 0.2, name="Table Fade Waver"), name="Table Fade In Ramp"), name="Table Fade In")
+    kept = g.math("MULTIPLY", kept, fade_in, name="Table Kept Both Ends")
     darkness = g.math("MULTIPLY", g.math("MULTIPLY", g.math("MULTIPLY", on_line, pressure, name="Table Line Pressed"),
                                          kept, name="Table Line Drawn"), weight, name="Table Line Darkness")
     return g.math("SUBTRACT", 1.0, darkness, name="Table Line Lightness")

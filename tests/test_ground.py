@@ -319,6 +319,44 @@ def test_the_table_line_is_drawn_behind_the_figure(bpy_module, tmp_path):
     assert api.settings_of(api.add_ground(scene=scene, table_line=1.0)).table_line == 0.0  # from above: none
 
 
+def test_the_table_line_comes_in_from_nothing_and_is_lost_and_found(bpy_module, tmp_path):
+    """A hand's long line: it comes in from nothing at the side of the sheet it runs off (not at
+    full weight to the edge, like a rendered horizon), and along its length the stick is lifted
+    in stretches and pressed in others (not one weight from end to end)."""
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+    from charcoal.node_groups.settings import table_line_ends
+
+    scene, sphere, camera = _side_view_scene(bpy_module, 160)
+    sphere.scale = (0.5, 0.5, 0.5)  # a small figure, so most of the line shows
+    scene.render.resolution_x, scene.render.resolution_y = 400, 120
+    bpy_module.context.view_layer.update()
+    api.apply([sphere], preset="light_sketch")
+    api.add_ground(scene=scene, table_line=0.0, wall=0.0)
+    without = render(tmp_path, "without", scene, samples=2)
+    material = api.add_ground(scene=scene, table_line=1.0, wall=0.0)
+    drawn = render(tmp_path, "with", scene, samples=2)
+    a, b, c = api.settings_of(material).table_edge
+    at = world_to_camera_view(scene, camera, Vector((0.0, c / b, -0.5)))  # the ground: at the figure's foot
+    row = round((1.0 - at.y) * 120)
+    left, right = (world_to_camera_view(scene, camera, Vector((x, 0.0, 0.0))).x * 400 for x in (-0.6, 0.6))
+    # The line's darkness per column (its darkest pixel about the edge's row), over 9 columns.
+    darkness = np.clip(without - drawn, 0.0, None)[row - 10:row + 11].max(axis=0)
+    darkness = np.convolve(darkness, np.ones(9) / 9, mode="same")
+    runs_off_right, _ = table_line_ends(api.settings_of(material).table_edge)
+    columns = np.arange(400)
+    clear = (columns < left - 4) | (columns > right + 4)
+    peak = darkness[clear].max()
+    assert peak > 0.3
+    edge = darkness[-16:-4] if runs_off_right else darkness[4:16]  # the run-off side's last 3%
+    assert edge.mean() < 0.35 * peak, (edge.mean(), peak)
+    # Along the line, clear of the figure and of both ends: lifted in places, pressed in others.
+    along = darkness[clear & (columns > 60) & (columns < 340)]
+    assert np.quantile(along, 0.1) < 0.3 * peak and np.quantile(along, 0.9) > 0.7 * peak, np.quantile(along, (0.1, 0.9))
+
+
 def test_the_wall_behind_the_table_is_hatched_and_fades_out(bpy_module, tmp_path):
     """Seen from the side, the ground hatches the wall past the table's back edge: strokes with
     paper between them in the middle of the frame, thinning out towards the frame's top corners,

@@ -46,7 +46,12 @@ STEP = 0.5  # pixels between splats along a line
 GROUPED = 0.25  # figures whose boxes on the frame share this much of the smaller one are blocked in as one
 # A line is FEWEST_STRANDS to MOST_STRANDS strands wide, STRAND_SPACING apart (pixels): at 1 to 3
 # strands 0.8 apart a viewer still saw "ruler-straight hairlines" (session 17).
-FEWEST_STRANDS, MOST_STRANDS, STRAND_SPACING = 2, 4, 0.9
+FEWEST_STRANDS, MOST_STRANDS, STRAND_SPACING = 1, 3, 1.3
+# Each strand is the stick's soft edge, not a hairline: splatted across its course at these
+# offsets (pixels) and shares. Drawn as 1-pixel strands a line read as "hair-thin, perfectly
+# straight, pressure never changes" and a polygon "like a wireframe" (session 21).
+STRAND_PROFILE = ((-0.7, 0.25), (0.0, 0.5), (0.7, 0.25))
+STRAND_GAIN = 1.4  # how much darker a strand's middle is laid, for the darkness its spread takes
 WAVER = 0.6  # pixels: how far a line strays from its course, slowly
 # A line is laid as strokes of PIECE_LENGTH pixels or so, each running PIECE_OVERLAP pixels
 # into the one before (a negative overlap: a gap), set off its course by up to PIECE_OFFSET
@@ -274,7 +279,9 @@ def _stroke(passes, first, last, across, piece, bow, rng, weight, restated) -> N
             own = 1.0 if strand == 0 else np.clip(0.5 + 0.8 * np.sin(2.0 * math.pi * rng.uniform(1.0, 4.0) * t
                                                                        + rng.uniform(0.0, 2.0 * math.pi)), 0.0, 1.0)
             # Each splat covers about a pixel; STEP apart, a line of weight w adds up to about w.
-            _splat(image, points[:, 0], points[:, 1], value * own)
+            for off, part in STRAND_PROFILE:
+                _splat(image, points[:, 0] + across[0] * off, points[:, 1] + across[1] * off,
+                       value * own * part * STRAND_GAIN)
 
 
 def block_in(figures, width: int, height: int, seed: int = 0, weight: float = 0.5, overshoot: float = 0.25,
