@@ -203,7 +203,12 @@ PRESETS = {
     # or pencil sketch" (it won 3 of 3 decided side-by-sides, 5 undecided; session 13).
     # No deep press here nor in chalk: the side-by-sides that chose it (session 14) showed the other
     # three styles.
-    "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.55, hatching=0.0, darkest=0.2, stroke_density=2.2,
+    # Paper light 0.75 (C(N.L) = N.L^2: the lights above N.L 0.87 stay bare, so closure holds), not
+    # 0.55: at 0.55 only a dark crescent along each shadow side was drawn, "an evenly dense dark
+    # band hugging the outline, like a filter"; at 0.75 light hatching runs into the half-tones,
+    # "strokes that follow the object's shape": two-file pairs of all eight look-kit scenes in this
+    # style chose it 11 to 3, 2 undecided (session 21).
+    "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.75, hatching=0.0, darkest=0.2, stroke_density=2.2,
                                      smudge=0.0, underlayer=0.0, size_variety=0.5, mark_width=2.0, deep_press=0.0),
     # More paper left bare (0.6; at 0.7 "the box's face covered in an even, blotchy speckle": it won
     # a side-by-side from either side, session 7).

@@ -78,7 +78,9 @@ TABLE_MARGIN, TABLE_LINE_PX = 0.35, 2.6
 # session 16), though single drawings' viewers name its even width ("ruler-straight"). Broken into
 # stretches by a slow wave along it, its pieces read as "a straight line that stops abruptly", "a
 # stray short line at the left edge" (two viewers, half the scenes each way: 2.6 and 2.9 against
-# 2.75 and 3.0 unbroken).
+# 2.75 and 3.0 unbroken). Swelling softly to nothing in stretches instead, and coming in from
+# nothing at the side it runs off (charcoal_material.TABLE_SWELL, TABLE_FADE_IN), it won two-file
+# pairs 8 to 0, 8 undecided ("lines that fade in and out and stop before the edge", session 21).
 TABLE_LINE = 0.85
 TABLE_TONE = 0.5  # the open table in the middle of the frame, hatched to tone 0.8 by default
 TABLE_TONE_DEPTH = 0.4  # the table's tone at table_tone 1: 0.6 (as a share of the paper light)
