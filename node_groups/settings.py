@@ -243,7 +243,9 @@ PRESETS = {
     # thresholds (viewers' word for two levels with hard edges). Crisp marks on the tooth, the
     # lowest step drawn at its own tone: with soft-edged marks (softness 0.15), a smoother tooth
     # (0.3) and lighter steps (paper light 0.9) three viewers of four named it "pencil",
-    # "graphite" first; crisp and on the tooth it scored 3.0 against 2.25 (session 12).
+    # "graphite" first; crisp and on the tooth it scored 3.0 against 2.25 (session 12). Unrubbed
+    # (smudge 0), two-file pairs of all eight look-kit scenes in this style chose the rubbed one 7
+    # to 1, 8 undecided ("softer, grainier, powdery" against "crisper, higher-contrast", session 21).
     "toon": CharcoalSettings(operator="step", levels=3, paper_light=1.0, hatching=0.3, smudge=0.3, tone_jitter=0.2,
                              softness=0.08),  # section 6
 }
