@@ -318,7 +318,7 @@ def _table_line(g: Graph, table, weight, wobble):
                     name="Table Line Across")
     on_line = g.clamp(g.math("MULTIPLY_ADD", across, -2.0, 2.0, name="Table Line Core"), name="On Table Line")
     # Lost and found along its length: two slow swells of the hand's pressure, which together lift
-    # the stick off in stretches (TABLE_LOST of the line or so) and press it hardest in others, and
+    # the stick off in stretches (about a sixth of the line) and press it hardest in others, and
     # the jitter's strokes. (Swelling only between 0.4 and 1, it read as "the same weight from edge
     # to edge, level and unchanging", session 21.)
     slow = g.math("SINE", g.math("MULTIPLY_ADD", side, 11.0, g.math("MULTIPLY", placed, 2.0, name="Table Swell Place"),
@@ -330,7 +330,7 @@ def _table_line(g: Graph, table, weight, wobble):
                            name="Table Swell Sum"), name="Table Swell")
     pressure = g.math("MULTIPLY", g.clamp(g.math("MULTIPLY_ADD", wobble, 1.8, -0.1, name="Table Line Pressure"),
                                           name="Table Pressure"), swell, name="Table Pressed")
-    # Off the sheet on one side; lifted raggedly before the other.
+    # Off the sheet on one side (faded in there, below); lifted raggedly before the other.
     end = g.math("MULTIPLY_ADD", g.math("SINE", g.math("MULTIPLY", placed, 1.7, name="Table End Place"),
                                         name="Table End Wave"), 0.04, g.math("MULTIPLY", wobble, 0.08,
                                                                             name="Table End Waver"), name="Table End Shift")

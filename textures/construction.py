@@ -17,7 +17,7 @@ projected points, n . p = max over the points), at directions spread round the c
 angle of the figure's own; consecutive lines meet at the envelope's corners, and each is drawn
 from corner to corner and a random share further (`overshoot`), as a chain of a few
 overlapping strokes (a hand's long line, not a ruled one), in two light passes (the second
-restating the line from one end and straying from it as it goes), each two to four strands
+restating the line from one end and straying from it as it goes), each one to three soft strands
 wide and pressed unevenly along its length, wavering a little and bowed as a long stroke of
 the arm is. Figures that overlap on the frame
 are blocked in as one. The lines are splatted along their length (cost grows with their
@@ -45,7 +45,8 @@ PASSES = ((0.0, 1.0), (1.1, 0.6))  # (offset away from the figure in pixels, sha
 STEP = 0.5  # pixels between splats along a line
 GROUPED = 0.25  # figures whose boxes on the frame share this much of the smaller one are blocked in as one
 # A line is FEWEST_STRANDS to MOST_STRANDS strands wide, STRAND_SPACING apart (pixels): at 1 to 3
-# strands 0.8 apart a viewer still saw "ruler-straight hairlines" (session 17).
+# one-pixel strands 0.8 apart a viewer still saw "ruler-straight hairlines" (session 17); at 2 to 4
+# (0.9 apart) "hair-thin" still (session 21), hence each strand's soft profile below.
 FEWEST_STRANDS, MOST_STRANDS, STRAND_SPACING = 1, 3, 1.3
 # Each strand is the stick's soft edge, not a hairline: splatted across its course at these
 # offsets (pixels) and shares. Drawn as 1-pixel strands a line read as "hair-thin, perfectly
