@@ -29,9 +29,10 @@ from .strokes import check_stroke_params, strokes
 __all__ = ["CETSpec", "StrokeSpec", "PaperSpec", "Bank", "BankEntry", "build_bank", "default_specs", "ensure_texture", "spec_from_dict"]
 
 MANIFEST = "bank.json"
-FORMAT_VERSION = 7  # bump when generation changes, so old caches are rebuilt (3: the tooth follows the relief;
+FORMAT_VERSION = 8  # bump when generation changes, so old caches are rebuilt (3: the tooth follows the relief;
 # 4: fine strokes in rows, the tooth leans less to the relief and is coarser; 5: the sheet's unevenness in the
-# wobble tile's blue; 6: hatching in groups, not chained end to end; 7: the tooth leans less to the relief)
+# wobble tile's blue; 6: hatching in groups, not chained end to end; 7: the tooth leans less to the relief;
+# 8: softer hatching marks, strokes.HATCH_SOFTNESS)
 
 
 @dataclass(frozen=True)

@@ -221,6 +221,14 @@ def stroke_field(
     return operator.apply_unit(_rank(field.reshape(height, width), rng)).astype(np.float32)
 
 
+# How soft the hatching's marks are across and along (stroke_field's softness): a mark's threshold
+# falls from its spine to its rim, so where a tone's edge crosses a stroke it narrows to a tapered
+# hair. At 0.2 the threshold was nearly even over a mark: a stroke just past the tone showed whole,
+# a light grey parallelogram cut square by the iso-tone ("blocky, jagged, rectangular fragments").
+# 0.6 won two-file pairs 2 to 0, 14 undecided ("directional stroke marks" against "blotchy dabs").
+HATCH_SOFTNESS = 0.6
+
+
 def strokes(
     operator: Operator,
     density: float = 2.5,
@@ -237,9 +245,10 @@ def strokes(
         raise ValueError(f"operator must be a charcoal.textures operator, got {operator!r}")
     density, width, height, length, thickness, angle_spread, cross_angle, seed = check_stroke_params(
         density, width, height, length, thickness, angle_spread, cross_angle, seed)
-    fine = stroke_field(operator, density, width, height, length, thickness, 0.0, angle_spread, 0.2, seed, rows=True)
+    fine = stroke_field(operator, density, width, height, length, thickness, 0.0, angle_spread, HATCH_SOFTNESS, seed,
+                        rows=True)
     cross = stroke_field(operator, density, width, height, length * 0.9, thickness, cross_angle, angle_spread,
-                         0.2, seed + 1, rows=True)
+                         HATCH_SOFTNESS, seed + 1, rows=True)
     broad = stroke_field(operator, density * 0.8, width, height, min(length * 2.2, min(width, height) / 4.0),
                          thickness * 2.0, 14.0, angle_spread, 0.7, seed + 2)
     # Rubbed: the fine strokes blurred across a few texels, re-ranked so it still nests.
