@@ -206,7 +206,7 @@ def test_cast_shadows_with_scene_lights_are_drawn_in_strokes(bpy_module, tmp_pat
     scene, cube, sun, _ = _cube_scene(bpy_module, light="scene")
     bpy_module.ops.mesh.primitive_uv_sphere_add(radius=0.45, location=(0.0, 0.0, 1.9), segments=32, ring_count=16)
     ball = bpy_module.context.active_object
-    api.apply([cube, ball], preset="lightly_shaded", light="scene")
+    mat = api.apply([cube, ball], preset="lightly_shaded", light="scene")
     drawn = render(tmp_path, "scene", scene, samples=2)
     x, y = _ground_points()
     top = (np.abs(x) < 0.95) & (np.abs(y) < 0.95) & (np.hypot(x, y) > 0.55)  # the cube's top, not the ball
@@ -218,10 +218,14 @@ def test_cast_shadows_with_scene_lights_are_drawn_in_strokes(bpy_module, tmp_pat
     lit = top & (miss > 0.6)
     assert shadowed.sum() > 40 and lit.sum() > 400
     assert drawn[lit].mean() - drawn[shadowed].mean() > 0.25
-    # Strokes, not a flat rendered shadow (whose spread is the render's noise, about 0.01; the
-    # underlayer greys the gaps between the strokes, and strokes laid in rows leave fewer and
-    # more even gaps than scattered ones: 0.044 here, from 0.1 with bare, scattered gaps).
-    assert drawn[shadowed].std() > 0.03
+    # Strokes, not a flat rendered shadow: the same shadow drawn as its enhanced shade (one flat
+    # band of the lightly shaded style's tones, on the same sheet) spreads far less (0.002). (The underlayer
+    # greys the gaps between the strokes, strokes laid in rows leave fewer and more even gaps than
+    # scattered ones, and soft marks taper rather than end square: 0.026 here, 0.1 with bare,
+    # scattered gaps.)
+    api.configure(mat, stage="enhanced")
+    flat = render(tmp_path, "flat", scene, samples=2)
+    assert drawn[shadowed].std() > max(0.02, 5.0 * flat[shadowed].std())
 
 
 def test_a_foreign_object_with_the_grounds_name_is_left_alone(bpy_module):

@@ -225,12 +225,33 @@ def test_stroke_size_changes_from_region_to_region(bpy_module, tmp_path):
     assert spreads[2.0] >= 1.6 and spreads[2.0] >= 1.3 * spreads[0.0], spreads
 
 
+def _smoothed(field: np.ndarray, sigma: float) -> np.ndarray:
+    """A separable Gaussian blur (edges clamped), for the local structure tensor."""
+    taps = np.arange(-int(3 * sigma), int(3 * sigma) + 1)
+    kernel = np.exp(-0.5 * (taps / sigma) ** 2)
+    kernel /= kernel.sum()
+    pad = len(taps) // 2
+    rows = np.apply_along_axis(lambda r: np.convolve(np.pad(r, pad, mode="edge"), kernel, "valid"), 1, field)
+    return np.apply_along_axis(lambda c: np.convolve(np.pad(c, pad, mode="edge"), kernel, "valid"), 0, rows)
+
+
 def _stroke_direction(patch: np.ndarray) -> float:
     """The marks' direction in a patch, degrees in [0, 180) from the image's x axis (up is
-    positive): across the dominant gradient of the structure tensor."""
+    positive): the commonest direction of the local structure tensor (over a few pixels, which
+    also smooths the pixel grid's staircase), weighted by its strength. Not the patch's mean
+    tensor: where two fields' strokes meet (45 and 107 degrees) the mean lands between them
+    (76), on no stroke at all."""
     gy, gx = np.gradient(patch)
     gy = -gy  # image rows run down; angles are measured with y up
-    theta = 0.5 * math.degrees(math.atan2(2 * (gx * gy).sum(), (gx * gx - gy * gy).sum()))
+    jxx, jxy, jyy = (_smoothed(v, 2.0) for v in (gx * gx, gx * gy, gy * gy))
+    across = 0.5 * np.degrees(np.arctan2(2 * jxy, jxx - jyy)) % 180.0
+    strength = np.hypot(jxx - jyy, 2 * jxy)  # the anisotropic part: strokes, not speckle
+    counts, _ = np.histogram(across, bins=36, range=(0.0, 180.0), weights=strength)
+    smoothed = sum(w * np.roll(counts, k) for k, w in ((-2, 1), (-1, 2), (0, 3), (1, 2), (2, 1)))  # wraps at 180
+    # The peak's direction: the mean of its bin and its neighbours (doubled angles, circular).
+    bins = np.arange(np.argmax(smoothed) - 1, np.argmax(smoothed) + 2) % 36
+    doubled = np.radians((bins + 0.5) * 10.0)
+    theta = 0.5 * math.degrees(math.atan2((counts[bins] * np.sin(doubled)).sum(), (counts[bins] * np.cos(doubled)).sum()))
     return (theta + 90.0) % 180.0
 
 
