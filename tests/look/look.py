@@ -115,10 +115,12 @@ def _onions(bpy):
 
 
 def _pitcher(bpy):
+    # Its lip turns over and down inside, so the mouth shows an opening (a profile that stopped at
+    # the rim showed the inside's back faces as a flat lid: "the vase mouth has no opening").
     _turned(bpy, "pitcher", [(0.01, 0), (0.45, 0.0), (0.55, 0.3), (0.6, 0.7), (0.48, 1.1), (0.35, 1.35), (0.42, 1.55),
-                             (0.40, 1.58)], (0, 0, 0))
+                             (0.40, 1.58), (0.37, 1.56), (0.31, 1.38), (0.4, 1.0), (0.02, 0.9)], (0, 0, 0))
     _round(bpy, "lemon", (0.9, -0.3, 0.25), 0.25, lumps=0.02)
-    _camera(bpy, (-2.0, -4.0, 1.6), (0.2, 0, 0.7))
+    _camera(bpy, (-2.0, -4.0, 2.4), (0.2, 0, 0.7))  # high enough to see into the mouth
 
 
 def _loaf(bpy):
@@ -137,7 +139,9 @@ def _gourd(bpy):
 def _kettle(bpy):
     _turned(bpy, "kettle", [(0.01, 0), (0.6, 0.0), (0.72, 0.25), (0.7, 0.5), (0.5, 0.75), (0.25, 0.85), (0.12, 0.95),
                             (0.02, 1.0)], (0, 0, 0))
-    bpy.ops.mesh.primitive_torus_add(major_radius=0.4, minor_radius=0.04, location=(0, 0, 0.95),
+    # The handle an arch over the lid, its ends in the shoulders (a ring round the narrow neck
+    # floated beside it: "the handle floats").
+    bpy.ops.mesh.primitive_torus_add(major_radius=0.36, minor_radius=0.04, location=(0, 0, 0.74),
                                      rotation=(math.radians(90), 0, 0))
     _smooth(bpy.context.object)
     _camera(bpy, (2.8, -3.4, 2.2), (0, 0, 0.5))
