@@ -208,8 +208,15 @@ PRESETS = {
     # band hugging the outline, like a filter"; at 0.75 light hatching runs into the half-tones,
     # "strokes that follow the object's shape": two-file pairs of all eight look-kit scenes in this
     # style chose it 11 to 3, 2 undecided (session 21).
+    # Hatched across the forms at the drawing's angle (follow form 0), its tones' ends ragged (tone
+    # jitter 0.3): turned along the outline, with clean iso-tone ends, its shadow side was "a
+    # regular fringe of short strokes lined up along the outline, like a brush stamped along a
+    # path" under "flat white tops"; hatched across, two-file pairs of all eight look-kit scenes in
+    # this style chose it 14 to 2 ("diagonal hatching gives the stones middle tones", "graded tone
+    # built up from strokes across the form", session 22).
     "light_sketch": CharcoalSettings(gamma=2.0, paper_light=0.75, hatching=0.0, darkest=0.2, stroke_density=2.2,
-                                     smudge=0.0, underlayer=0.0, size_variety=0.5, mark_width=2.0, deep_press=0.0),
+                                     smudge=0.0, underlayer=0.0, size_variety=0.5, mark_width=2.0, deep_press=0.0,
+                                     follow_form=0.0, tone_jitter=0.3),
     # More paper left bare (0.6; at 0.7 "the box's face covered in an even, blotchy speckle": it won
     # a side-by-side from either side, session 7).
     # Unrubbed (smudge 0) against 0.25, side by side: 8 for, 7 against, 1 undecided (session 16).
