@@ -24,11 +24,11 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 9  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
+STROKES_VERSION = 10  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
 # Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes; 6: the rub a soft
 # ramp (no blobs), chalk gathered in the brightest part;
 # 7: chalk hatched along the main strokes; 8: the rub nearly even (its streaks at 0.2, the smudge's at +-0.15);
-# 9: the deepest shadows pressed towards the heaviest charcoal in streaks (Deep Press)
+# 9: the deepest shadows pressed towards the heaviest charcoal in streaks (Deep Press); 10: rubbed in broad strokes
 # The tone under which the underlayer is laid (growing to `Underlayer` at 0). Laid instead as the
 # broad field's soft strokes, nested by the tone, so no smooth ramp is left under the darks: each
 # of two viewers shown half the scenes one way and half the other scored both alike (2.5 and 2.5;
@@ -43,6 +43,7 @@ PRESS_FROM = 0.35  # the rubbed field's value from which a streak is pressed (fu
 # gradient.
 RUB_SPREAD = 0.2
 SMUDGE_STREAKS = 0.15
+RUB_EDGE = 1.0 / 3.0  # the tone range over which a rubbed stroke's edge fades (the broad field's, over the tone)
 CHALK_MOST_STROKES = 0.8  # the share of the main field's strokes laid in chalk at full light
 
 
@@ -133,8 +134,16 @@ def strokes_spec():
     # of the blurred field, as before, cut it into blobs: "camouflage", "flame-shaped patches".)
     rubbed_marks = _unit(g, "MULTIPLY_ADD", g.math("SUBTRACT", rubbed_field, tone, name="Rubbed Over Tone"), RUB_SPREAD,
                          g.math("SUBTRACT", 1.0, tone, name="Rubbed Mean"), name="Rubbed Marks")
+    # Rubbed in strokes: a finger or stump lays the rub in broad strokes of its own, more of them
+    # the darker the passage (the broad field over the tone, nested, soft-edged over RUB_EDGE of
+    # it), with the strokes on paper between them. Rubbed all over, a smudged sphere was "a smooth,
+    # almost airbrushed gradient"; in strokes, two-file pairs of all eight look-kit scenes in the
+    # smudged style chose it 13 to 0, 3 undecided ("visible, varied hand strokes", session 22).
+    cover = _unit(g, "MULTIPLY_ADD", g.math("SUBTRACT", fields["Blue"], tone, name="Rub Over Tone"), 1.0 / RUB_EDGE,
+                  0.5, name="Rubbed Here")
     rubbed = g.math("MAXIMUM", g.math("MULTIPLY", marks, 0.8, name="Strokes Under Rub"),
-                    g.math("MULTIPLY", rubbed_marks, 0.85, name="Rub Amount"), name="Rubbed")
+                    g.math("MULTIPLY", g.math("MULTIPLY", rubbed_marks, cover, name="Rub Where"), 0.85,
+                           name="Rub Amount"), name="Rubbed")
 
     # (The rub left out of the lights, so strokes alone draw them: 4 for, 4 against, session 14.)
     # Pressure: a hand presses lighter in light passages and unevenly along the page. Taken from
@@ -167,11 +176,12 @@ def strokes_spec():
     # What smudging multiplies by: the enhanced shade (the paper's smudge), compressed so the
     # strokes stay visible through it and bare paper stays bare.
     # Rubbed by a finger along the strokes: the darkening follows the rubbed field (mean 1), so the
-    # multiply is streaked, not the smooth gradient viewers called "airbrush under a grain filter".
+    # multiply is streaked, not the smooth gradient viewers called "airbrush under a grain filter",
+    # and it darkens only where the rub was laid (`cover`).
     streaks = g.math("MULTIPLY_ADD", rubbed_field, 2.0 * SMUDGE_STREAKS, 1.0 - SMUDGE_STREAKS, name="Smudge Streaks")
     smudge_shade = _unit(g, "SUBTRACT", 1.0, g.math("MULTIPLY", g.math("MULTIPLY", g.math(
-        "SUBTRACT", 1.0, tone, name="Tone Darkness"), smudge_depth, name="Smudge Darkening"), streaks,
-        name="Streaked Darkening"), name="Smudge Shade")
+        "SUBTRACT", 1.0, tone, name="Tone Darkness"), smudge_depth, name="Smudge Darkening"), g.math(
+        "MULTIPLY", streaks, cover, name="Streaks Where Rubbed"), name="Streaked Darkening"), name="Smudge Shade")
 
     # White chalk (on toned paper) where the shade is above the paper light: 0 at it, 1 at full light.
     light = _unit(g, "DIVIDE", g.math("SUBTRACT", enhanced, paper_light, name="Above Paper Light"),
