@@ -10,10 +10,10 @@ pytestmark = pytest.mark.blender
 SIZE, ORTHO = 128, 3.0
 
 
-def _lit_sphere(bpy):
+def _lit_sphere(bpy, size=SIZE):
     from charcoal.charcoal_addon import api
 
-    scene, sphere = sphere_scene(SIZE, ORTHO, segments=64, rings=32)
+    scene, sphere = sphere_scene(size, ORTHO, segments=64, rings=32)
     bpy.ops.object.light_add(type="SUN")
     sun = bpy.context.active_object
     sun.rotation_euler = sun_rotation_towards((-1.0, 1.0, 1.2))
@@ -288,7 +288,9 @@ def test_light_passages_are_touched_by_the_tooth_not_peppered(bpy_module, tmp_pa
     the "salt-and-pepper noise" viewers named in every round), while the mid tones keep theirs."""
     from charcoal.charcoal_addon import api
 
-    scene, _ = _lit_sphere(bpy_module)
+    # Larger than the other tests' frames: the rub is laid in strokes, so few of a small
+    # sphere's pixels are light grey (121 of 128 x 128 between 0.8 and 0.97).
+    scene, _ = _lit_sphere(bpy_module, size=192)
     plain = render(tmp_path, "plain", scene)
     api.add_paper(scene, depth=0.0, edges=False)  # the tooth alone: no relief, no contour
     papered = render(tmp_path, "papered", scene)
