@@ -10,7 +10,8 @@ darker tones only add marks and a moving light redraws almost nothing.
     strokes   = max(main direction, cross-hatching in the darks, broad side-of-stick strokes,
                     an underlayer where the tone is dark)
     value     = 1 - marks x (1 - darkest)            matte darks, never pure black
-    rubbed    = the tone, streaked by the blurred field   smudged passages keep their strokes
+    rubbed    = the tone, streaked by the blurred field, laid only in the rub's broad strokes
+                (the broad field over the tone)      smudged passages keep their strokes
 
 The texture is sampled at two octaves of the surface position ("Near", "Far", blended by
 `Octave Blend`, as infinite-zoom textures do) so strokes keep their width on screen while they

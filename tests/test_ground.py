@@ -219,10 +219,10 @@ def test_cast_shadows_with_scene_lights_are_drawn_in_strokes(bpy_module, tmp_pat
     assert shadowed.sum() > 40 and lit.sum() > 400
     assert drawn[lit].mean() - drawn[shadowed].mean() > 0.25
     # Strokes, not a flat rendered shadow: the same shadow drawn as its enhanced shade (one flat
-    # band of the lightly shaded style's tones, on the same sheet) spreads far less (0.002). (The underlayer
-    # greys the gaps between the strokes, strokes laid in rows leave fewer and more even gaps than
-    # scattered ones, and soft marks taper rather than end square: 0.026 here, 0.1 with bare,
-    # scattered gaps.)
+    # band of the lightly shaded style's tones) spreads far less (0.002). The strokes' spread is
+    # 0.026 here: the underlayer greys the gaps between them, strokes laid in rows leave fewer and
+    # more even gaps than scattered ones (0.1 with bare, scattered gaps), and soft marks taper
+    # rather than end square.
     api.configure(mat, stage="enhanced")
     flat = render(tmp_path, "flat", scene, samples=2)
     assert drawn[shadowed].std() > max(0.02, 5.0 * flat[shadowed].std())

@@ -23,7 +23,8 @@ One RGBA texture carries four such fields for one fetch in the shader:
 R  fine strokes along u (the main hatching direction)
 G  fine strokes at `cross_angle` to u (a second direction: another region's strokes, or
    cross-hatching in the darks)
-B  broad, soft strokes (the side of the stick) slightly off the main direction
+B  broad, soft strokes (the side of the stick) slightly off the main direction; also where a
+   smudge's rub is laid (node_groups/charcoal_strokes.py)
 A  R blurred: strokes rubbed into the paper, for smudging without an airbrush gradient
 
 Array layout as the CET: (height, width, 4) float32, row 0 at v = 0. Tiles in both axes.
