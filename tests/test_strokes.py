@@ -7,6 +7,8 @@ import pytest
 
 from scenes import block_means, render, sphere_scene, sun_rotation_towards
 
+from charcoal.textures.filters import gaussian_blur
+
 pytestmark = pytest.mark.blender
 
 SIZE = 128
@@ -225,16 +227,6 @@ def test_stroke_size_changes_from_region_to_region(bpy_module, tmp_path):
     assert spreads[2.0] >= 1.6 and spreads[2.0] >= 1.3 * spreads[0.0], spreads
 
 
-def _smoothed(field: np.ndarray, sigma: float) -> np.ndarray:
-    """A separable Gaussian blur (edges clamped), for the local structure tensor."""
-    taps = np.arange(-int(3 * sigma), int(3 * sigma) + 1)
-    kernel = np.exp(-0.5 * (taps / sigma) ** 2)
-    kernel /= kernel.sum()
-    pad = len(taps) // 2
-    rows = np.apply_along_axis(lambda r: np.convolve(np.pad(r, pad, mode="edge"), kernel, "valid"), 1, field)
-    return np.apply_along_axis(lambda c: np.convolve(np.pad(c, pad, mode="edge"), kernel, "valid"), 0, rows)
-
-
 def _stroke_direction(patch: np.ndarray) -> float:
     """The marks' direction in a patch, degrees in [0, 180) from the image's x axis (up is
     positive): the commonest direction of the local structure tensor (over a few pixels, which
@@ -243,7 +235,7 @@ def _stroke_direction(patch: np.ndarray) -> float:
     (76), on no stroke at all."""
     gy, gx = np.gradient(patch)
     gy = -gy  # image rows run down; angles are measured with y up
-    jxx, jxy, jyy = (_smoothed(v, 2.0) for v in (gx * gx, gx * gy, gy * gy))
+    jxx, jxy, jyy = (gaussian_blur(v, 2.0, wrap_rows=False, wrap_cols=False) for v in (gx * gx, gx * gy, gy * gy))
     across = 0.5 * np.degrees(np.arctan2(2 * jxy, jxx - jyy)) % 180.0
     strength = np.hypot(jxx - jyy, 2 * jxy)  # the anisotropic part: strokes, not speckle
     counts, _ = np.histogram(across, bins=36, range=(0.0, 180.0), weights=strength)
