@@ -46,8 +46,10 @@ OUTPUT_NODE = "Material Output"
 # How far (in half-widths of the line) a ground's table line wavers, and how far it bows.
 TABLE_WAVER, TABLE_BOW = 1.5, 2.0
 # The table line's pressure along its length: a x sin + b x sin + c (clamped to 0..1), two swells
-# of different lengths; with these about a sixth of the line is lifted off and a third pressed fully.
-TABLE_SWELL = (0.45, 0.35, 0.6)
+# of different lengths; with these about a tenth of the line is lifted off (a fifth is under 0.2)
+# and a sixth pressed fully. (At c = 0.6, a twelfth lifted: once a light table tone kept all its
+# marks, session 23, the lifted stretches no longer stood out from the strokes under them.)
+TABLE_SWELL = (0.45, 0.35, 0.55)
 TABLE_FADE_IN = 0.18  # the share of the frame over which the line comes in from the side it runs off
 # The smoothed shading normal a Geometry Nodes modifier writes (object space), if any.
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
@@ -85,6 +87,7 @@ WALL_FAR_FROM, WALL_FAR_SPAN, WALL_FAR_RAG = 0.4, 0.45, 0.25
 # straight line, "a sharp horizontal top edge, like a mask" to a viewer in four drawings of
 # eight; session 17.)
 WALL_LOW_FROM, WALL_LOW_TO, WALL_LOW_RAG = 0.11, 0.03, 0.8
+FULL_LIGHT_FROM = 0.985  # the shade from which the tone jitter fades out, gone at 1 (see _jittered)
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -356,6 +359,13 @@ def _jittered(g: Graph, shade, position):
                   "Jitter strokes", Vector=at)["Alpha"]
     wobble = g.math("MULTIPLY", g.math("SUBTRACT", noise, 0.5, name="Centred Jitter"), 0.0, name=JITTER_NODE,
                     label="Tone jitter")
+    # None in full light (a shade from FULL_LIGHT_FROM up to 1): the jitter makes a tone's end
+    # ragged, it does not draw on open paper. (A ground's lit paper past the table tone's fade, at
+    # shade 1, was jittered down into the curve's last ramp; its few marks were hidden only while
+    # the octaves' crossfade lost half of every light tone's marks, session 23.)
+    calm = g.clamp(g.math("MULTIPLY_ADD", shade, 1.0 / (1.0 - FULL_LIGHT_FROM), -FULL_LIGHT_FROM / (1.0 - FULL_LIGHT_FROM),
+                          name="Full Light"), name="Calm In Full Light")
+    wobble = g.math("MULTIPLY", wobble, g.math("SUBTRACT", 1.0, calm, name="Jitter Left"), name="Jitter Here")
     return g.math("ADD", shade, wobble, name="Jittered Shade"), noise
 
 

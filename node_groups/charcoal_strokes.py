@@ -13,9 +13,9 @@ darker tones only add marks and a moving light redraws almost nothing.
     rubbed    = the tone, streaked by the blurred field, laid only in the rub's broad strokes
                 (the broad field over the tone)      smudged passages keep their strokes
 
-The texture is sampled at two octaves of the surface position ("Near", "Far", blended by
-`Octave Blend`, as infinite-zoom textures do) so strokes keep their width on screen while they
-stay on the surface. A low-frequency noise ("Region") picks the main stroke direction per region
+The texture is sampled at two octaves of the surface position ("Near", "Far", crossfaded by
+`Octave Blend` as infinite-zoom textures do, the threshold fields as a union so the tone holds)
+so strokes keep their width on screen while they stay on the surface. A low-frequency noise ("Region") picks the main stroke direction per region
 and where broad strokes sit, so no single texture covers the whole figure alike.
 """
 
@@ -25,11 +25,12 @@ from .graph import Graph
 from .settings_table import MATERIAL, socket_options
 
 STROKES = "Charcoal Strokes"  # the group, and its node in each material
-STROKES_VERSION = 10  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
+STROKES_VERSION = 11  # 2: chalk laid in strokes; 3: softer chalk, sharper regions; 4: chalk in broad strokes,
 # Following Form; 5: an underlayer in the darks, the smudge streaked, chalk along the strokes; 6: the rub a soft
 # ramp (no blobs), chalk gathered in the brightest part;
 # 7: chalk hatched along the main strokes; 8: the rub nearly even (its streaks at 0.2, the smudge's at +-0.15);
-# 9: the deepest shadows pressed towards the heaviest charcoal in streaks (Deep Press); 10: rubbed in broad strokes
+# 9: the deepest shadows pressed towards the heaviest charcoal in streaks (Deep Press); 10: rubbed in broad strokes;
+# 11: the octaves' stroke fields joined as a union (the tone holds as the camera dollies)
 # The tone under which the underlayer is laid (growing to `Underlayer` at 0). Laid instead as the
 # broad field's soft strokes, nested by the tone, so no smooth ramp is left under the darks: each
 # of two viewers shown half the scenes one way and half the other scored both alike (2.5 and 2.5;
@@ -65,6 +66,31 @@ def _mark(g: Graph, threshold, tone, sharpness, name: str):
     return _unit(g, "MULTIPLY", over, sharpness, name=name)
 
 
+def _union_of_octaves(g: Graph, near, far, blend):
+    """The two octaves' stroke fields (R, G, B) as a union: max(near^(1 / (1 - b)), far^(1 / b)).
+
+    An infinite-zoom texture crossfades its octaves, but an average of two unrelated threshold
+    fields is a third field with fewer extreme values: halfway between octaves a light tone kept
+    about half its marks, so as the camera dollied a light passage's charcoal pulsed (a plane at
+    tone 0.8 went from 0.045 to 0.10 dark and back over each octave; `tests/test_strokes.py`).
+    As a union each texel keeps one octave's own threshold, thinned by the power, and for
+    uniformly spread thresholds the share above any tone t stays P = 1 - t^(1-b) t^b = 1 - t:
+    the tone holds at every blend (the same plane within 7%), and each mark stays crisp rather
+    than a grey ghost of two. The rubbed field (A) is a blur and keeps the plain crossfade."""
+    parts = [g.add("ShaderNodeSeparateColor", f"Stroke Fields {name}", Color=octave)
+             for name, octave in (("Near", near), ("Far", far))]
+    # 1 / max(share, 0.001): at blend 0 the far field's texels go to 0 (x^1000), and near is whole.
+    exponents = [g.math("DIVIDE", 1.0, g.math("MAXIMUM", share, 1e-3, name=f"{name} Share Floor"),
+                        name=f"{name} Exponent")
+                 for name, share in (("Near", g.math("SUBTRACT", 1.0, blend, name="Near Share")), ("Far", blend))]
+    fields = {}
+    for channel in ("Red", "Green", "Blue"):
+        near_part, far_part = (g.math("POWER", part[channel], exponent, name=f"{name} {channel} Thinned")
+                               for name, part, exponent in zip(("Near", "Far"), parts, exponents))
+        fields[channel] = g.math("MAXIMUM", near_part, far_part, name=f"Octaves {channel}")
+    return fields
+
+
 def strokes_spec():
     g = Graph(STROKES, version=STROKES_VERSION, description="Nested charcoal strokes from the enhanced shade")
     enhanced = g.input("Enhanced Shade", default=0.5, min=0.0, max=1.0, description="C(N.L)")
@@ -89,9 +115,7 @@ def strokes_spec():
     smudge_depth = g.input("Smudge Depth", **socket_options(MATERIAL, "Smudge Depth"),
                            description="How far smudging darkens by the enhanced shade")
 
-    mixed = g.add("ShaderNodeMix", "Octaves", {"data_type": "RGBA", "blend_type": "MIX", "clamp_factor": True},
-                  "Blend Octaves", Factor_Float=blend, A_Color=near, B_Color=far)["Result_Color"]
-    fields = g.add("ShaderNodeSeparateColor", "Stroke Fields", Color=mixed)
+    fields = _union_of_octaves(g, near, far, blend)
     rubbed_field = g.mix(blend, near_rubbed, far_rubbed, name="Rubbed Field")
     regions = g.add("ShaderNodeSeparateColor", "Regions", Color=region)
 

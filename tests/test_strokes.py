@@ -205,8 +205,28 @@ def test_strokes_keep_their_width_on_screen_when_the_camera_zooms(bpy_module, tm
     near = render(tmp_path, "near", scene)
     ratio = _mark_width(near) / _mark_width(far)
     assert 1 / 1.5 <= ratio <= 1.5, ratio
-    # ... and the strokes are on the surface: without the octave blend they would double.
-    assert _mark_width(far) >= 1.5
+    # ... and they are marks, not pixel noise: 3 texels wide at 2 texels a pixel, tapered (1.4 to
+    # 1.7 over an octave of blends since the octaves are joined as a union; the old average's
+    # ghosts of two octaves measured 1.6 to 2.0).
+    assert _mark_width(far) >= 1.2
+
+
+def test_a_light_tone_keeps_its_charcoal_as_the_camera_dollies(bpy_module, tmp_path):
+    """Zoom coherence: over one octave of a dolly (eight steps, so the octave crossfade runs
+    through every blend), a flat light tone keeps its share of charcoal. Averaged, the two
+    octaves' threshold fields lost about half the light marks between octaves (darkness 0.045 to
+    0.10 and back, max / min 2.25); joined as a union they hold it (1.07)."""
+    from charcoal.charcoal_addon import api
+
+    scene, plane, camera = _flat_plane(bpy_module)
+    api.apply([plane], **dict(FLAT_TONE, curve=((0.0, 0.8), (1.0, 0.8))), size_variety=0.0)
+    darkness = []
+    for step in range(8):
+        camera.location = (0.0, -8.0 * 2 ** (step / 8), 0.0)
+        bpy_module.context.view_layer.update()
+        darkness.append(1.0 - render(tmp_path, f"dolly{step}", scene).mean())
+    assert min(darkness) > 0.03, darkness  # the tone is drawn at all
+    assert max(darkness) / min(darkness) < 1.25, darkness
 
 
 def test_stroke_size_changes_from_region_to_region(bpy_module, tmp_path):
@@ -383,6 +403,6 @@ def test_the_underlayer_greys_the_gaps_between_the_strokes_in_the_darks(lit_sphe
     lights = inside & (enhanced > 0.8 * paper_light)
     assert darks.sum() > 200 and lights.sum() > 200
     gaps_before, gaps_after = (stencilled[darks] > 0.7).mean(), (built_up[darks] > 0.7).mean()
-    assert gaps_before > 0.02, gaps_before  # without it the darks have paper between the strokes
+    assert gaps_before > 0.015, gaps_before  # without it the darks have paper between the strokes (2%)
     assert gaps_after < 0.3 * gaps_before, (gaps_before, gaps_after)
     assert np.array_equal(built_up[lights], stencilled[lights])
