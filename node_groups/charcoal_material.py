@@ -88,6 +88,7 @@ WALL_FAR_FROM, WALL_FAR_SPAN, WALL_FAR_RAG = 0.4, 0.45, 0.25
 # eight; session 17.)
 WALL_LOW_FROM, WALL_LOW_TO, WALL_LOW_RAG = 0.11, 0.03, 0.8
 FULL_LIGHT_FROM = 0.985  # the shade from which the tone jitter fades out, gone at 1 (see _jittered)
+FORESHORTENED_MOST = 0.05  # the least |N.V| and |N.A| a ground's foreshortening is measured with
 REGION_PIXELS = 70.0  # the stroke regions' size (150 px did not take the "camouflage" away)
 
 
@@ -447,15 +448,40 @@ def _octaves(g: Graph, octave):
     return scale, blend
 
 
-def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = False):
+def _foreshortened(g: Graph, geometry):
+    """Octaves by which a ground's strokes are drawn finer where perspective stretches them.
+
+    Object grain is laid in the view plane (an orthographic projection from the camera when the
+    material was set), and the zoom keeps it to scale by depth alone; but off the view's axis a
+    ground seen aslant is stretched up the frame by |N.V| / |N.A| (V the ray through the pixel,
+    A the camera's axis), so low in a low camera's frame its texels grew to blocks of 3-4 px
+    ("blocky, stair-stepped, like compression artefacts" beside a cast shadow, two viewers of
+    two). So the octave moves by log2(|N.A| / |N.V|), each floored at FORESHORTENED_MOST.
+    Only on a ground: a figure's curved surface turns both dots to 0 together at its rim."""
+    facing_ray = g.math("ABSOLUTE", g.add("ShaderNodeVectorMath", "Ground Facing Ray", {"operation": "DOT_PRODUCT"},
+                                          Vector=geometry["Normal"], Vector_001=geometry["Incoming"])["Value"],
+                        name="Ground Facing Ray Abs")
+    in_view = g.add("ShaderNodeVectorTransform", "Ground Normal In View", {"vector_type": "NORMAL", "convert_from": "WORLD",
+                                                                            "convert_to": "CAMERA"}, Vector=geometry["Normal"])
+    facing_axis = g.math("ABSOLUTE", g.add("ShaderNodeSeparateXYZ", "Ground Normal View Parts",
+                                           Vector=in_view["Vector"])["Z"], name="Ground Facing Axis")
+    stretch = g.math("DIVIDE", g.math("MAXIMUM", facing_axis, FORESHORTENED_MOST, name="Ground Axis Floor"),
+                     g.math("MAXIMUM", facing_ray, FORESHORTENED_MOST, name="Ground Ray Floor"), name="Ground Stretch")
+    return g.math("LOGARITHM", stretch, 2.0, name="Ground Octaves")
+
+
+def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = False, geometry=None):
     """The stroke texture at two octaves of the surface, and the Charcoal Strokes group.
-    one_direction: no regions of the other direction (a ground's cast shadows, hatched one way)."""
+    one_direction: no regions of the other direction (a ground's cast shadows, hatched one way);
+    with `geometry` (a ground's Geometry node), drawn to scale where perspective stretches it."""
     stroke_position = enhance["Stroke Position"]
     regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
                     Vector=position, Scale=1.0 / REGION_PIXELS, Detail=0.0)["Color"]
     size = _size_by_region(g, regions)
     # Object grain follows the zoom; screen and UV grain keep one scale (only the regions' sizes).
     octave = g.math("ADD", _zoom_octave(g), size, name="Octave Here") if space == "object" else size
+    if geometry is not None and space == "object":
+        octave = g.math("ADD", octave, _foreshortened(g, geometry), name="Octave On The Ground")
     scale, blend = _octaves(g, octave)
     near_at = g.add("ShaderNodeVectorMath", "Near Position", {"operation": "SCALE"}, Vector=stroke_position,
                     Scale=scale)["Vector"]
@@ -522,7 +548,8 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
                       "CET", Vector=enhance["Lookup"])
         grain, rubbed, smudge_shade = image["Color"], image["Color"], enhance["Enhanced Shade"]
     else:
-        strokes = _strokes(g, space, enhance, position, one_direction=light == "shadow")
+        strokes = _strokes(g, space, enhance, position, one_direction=light == "shadow",
+                           geometry=geometry if light == "shadow" else None)
         grain, rubbed, smudge_shade = strokes["Strokes"], strokes["Rubbed"], strokes["Smudge Shade"]
         if light != "shadow":  # a ground's open paper is not a light to chalk in
             _aov(g, "charcoal_chalk", strokes["Chalk"])

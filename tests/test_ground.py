@@ -520,3 +520,49 @@ def test_a_smudged_figures_cast_shadow_is_hatched_not_rubbed(bpy_module, tmp_pat
     # Strokes with paper between them: a share of the core is nearly paper.
     light_share = (drawn[core] > 0.8).mean()
     assert light_share > 0.2, light_share
+
+
+def _vertical_mark_size(marks: np.ndarray) -> float:
+    """Rows (interpolated) at which the marks' vertical autocorrelation falls to a half."""
+    a = marks - marks.mean()
+    var = (a * a).mean()
+    before = 1.0
+    for lag in range(1, 40):
+        now = (a[lag:] * a[:-lag]).mean() / var
+        if now < 0.5:
+            return lag - 1 + (before - 0.5) / (before - now)
+        before = now
+    return math.inf
+
+
+def test_a_ground_seen_off_the_cameras_axis_keeps_its_strokes_to_scale(bpy_module, tmp_path):
+    """Perspective: one stretch of a cast shadow on the ground, seen along the same ray by a
+    camera looking straight at it and by one whose axis is 7.5 degrees higher. Off the axis a
+    ground seen aslant is stretched up the frame (by |N.V| / |N.A|, 1.9 here), and its strokes
+    grew with it into blocks; drawn to scale, they are as tall in both."""
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+
+    size = 192
+    scene, sphere, camera = _side_view_scene(bpy_module, size)
+    bpy_module.ops.object.light_add(type="SUN")
+    sun = bpy_module.context.active_object
+    sun.rotation_euler = sun_rotation_towards((0.0, 0.94, 0.34))  # low, behind: the shadow comes forward
+    camera.location = (0.0, -9.0, 0.55)
+    spot = Vector((0.0, -3.4, -1.0))  # on the ground, in the sphere's shadow
+    heights = {}
+    for tilt in (8.0, 15.5):
+        camera.rotation_euler = (math.radians(90.0 - tilt), 0.0, 0.0)
+        bpy_module.context.view_layer.update()
+        api.apply([sphere], preset="lightly_shaded", light="sun", sun=sun.name)  # laid from this view
+        api.add_ground(scene=scene, table_tone=0.0, table_line=0.0, wall=0.0)
+        image = render(tmp_path, f"tilt{tilt}", scene, samples=2)
+        at = world_to_camera_view(scene, camera, spot)
+        row, column = round((1.0 - at.y) * size), round(at.x * size)
+        patch = image[row - 12:row + 13, column - 40:column + 41]
+        marks = (patch < 0.6).astype(float)
+        assert 0.2 < marks.mean() < 0.9, (tilt, marks.mean())  # in the hatched shadow
+        heights[tilt] = _vertical_mark_size(marks)
+    assert heights[8.0] / heights[15.5] < 1.3, heights
