@@ -15,8 +15,9 @@ darker tones only add marks and a moving light redraws almost nothing.
 
 The texture is sampled at two octaves of the surface position ("Near", "Far", crossfaded by
 `Octave Blend` as infinite-zoom textures do, the threshold fields as a union so the tone holds)
-so strokes keep their width on screen while they stay on the surface. A low-frequency noise ("Region") picks the main stroke direction per region
-and where broad strokes sit, so no single texture covers the whole figure alike.
+so strokes keep their width on screen while they stay on the surface. A low-frequency noise
+("Region") picks the main stroke direction per region and where broad strokes sit, so no single
+texture covers the whole figure alike.
 """
 
 from __future__ import annotations

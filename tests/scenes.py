@@ -102,6 +102,21 @@ def rank_correlation(a: np.ndarray, b: np.ndarray) -> float:
     return float(np.corrcoef(ra, rb)[0, 1])
 
 
+def half_lag(image: np.ndarray, dx: int, dy: int) -> float:
+    """The distance (pixels, interpolated between whole steps) along (dx, dy) at which the
+    autocorrelation of the charcoal mask falls to a half."""
+    dark = (image < 0.6).astype(float)
+    a = dark - dark.mean()
+    var = (a * a).mean()
+    before = 1.0
+    for lag in range(1, 40):
+        now = (a * np.roll(a, (lag * dy, lag * dx), axis=(0, 1))).mean() / var
+        if now < 0.5:
+            return math.hypot(dx, dy) * (lag - 1 + (before - 0.5) / (before - now))
+        before = now
+    return math.inf
+
+
 def block_means(image: np.ndarray, block: int) -> np.ndarray:
     h, w = (s - s % block for s in image.shape)
     return image[:h, :w].reshape(h // block, block, w // block, block).mean(axis=(1, 3))

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from scenes import render, sphere_scene, sun_rotation_towards
+from scenes import half_lag, render, sphere_scene, sun_rotation_towards
 
 pytestmark = pytest.mark.blender
 
@@ -522,19 +522,6 @@ def test_a_smudged_figures_cast_shadow_is_hatched_not_rubbed(bpy_module, tmp_pat
     assert light_share > 0.2, light_share
 
 
-def _vertical_mark_size(marks: np.ndarray) -> float:
-    """Rows (interpolated) at which the marks' vertical autocorrelation falls to a half."""
-    a = marks - marks.mean()
-    var = (a * a).mean()
-    before = 1.0
-    for lag in range(1, 40):
-        now = (a[lag:] * a[:-lag]).mean() / var
-        if now < 0.5:
-            return lag - 1 + (before - 0.5) / (before - now)
-        before = now
-    return math.inf
-
-
 def test_a_ground_seen_off_the_cameras_axis_keeps_its_strokes_to_scale(bpy_module, tmp_path):
     """Perspective: one stretch of a cast shadow on the ground, seen along the same ray by a
     camera looking straight at it and by one whose axis is 7.5 degrees higher. Off the axis a
@@ -562,7 +549,6 @@ def test_a_ground_seen_off_the_cameras_axis_keeps_its_strokes_to_scale(bpy_modul
         at = world_to_camera_view(scene, camera, spot)
         row, column = round((1.0 - at.y) * size), round(at.x * size)
         patch = image[row - 12:row + 13, column - 40:column + 41]
-        marks = (patch < 0.6).astype(float)
-        assert 0.2 < marks.mean() < 0.9, (tilt, marks.mean())  # in the hatched shadow
-        heights[tilt] = _vertical_mark_size(marks)
+        assert 0.2 < (patch < 0.6).mean() < 0.9, (tilt, (patch < 0.6).mean())  # in the hatched shadow
+        heights[tilt] = half_lag(patch, 0, 1)
     assert heights[8.0] / heights[15.5] < 1.3, heights

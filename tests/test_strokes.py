@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from scenes import block_means, render, sphere_scene, sun_rotation_towards
+from scenes import block_means, half_lag, render, sphere_scene, sun_rotation_towards
 
 from charcoal.textures.filters import gaussian_blur
 
@@ -140,33 +140,18 @@ def test_blurred_drawing_follows_the_enhanced_shade(lit_sphere, tmp_path, style)
     assert _spearman(target[keep], blocks[keep]) >= 0.95, _spearman(target[keep], blocks[keep])
 
 
-def _half_lag(image: np.ndarray, dx: int, dy: int) -> float:
-    """The distance (pixels, interpolated between whole steps) along (dx, dy) at which the
-    autocorrelation of the charcoal mask falls to a half."""
-    dark = (image < 0.6).astype(float)
-    a = dark - dark.mean()
-    var = (a * a).mean()
-    before = 1.0
-    for lag in range(1, 40):
-        now = (a * np.roll(a, (lag * dy, lag * dx), axis=(0, 1))).mean() / var
-        if now < 0.5:
-            return math.hypot(dx, dy) * (lag - 1 + (before - 0.5) / (before - now))
-        before = now
-    return math.inf
-
-
 def _mark_width(image: np.ndarray) -> float:
-    """The typical size of the marks: `_half_lag` averaged over the two image axes."""
-    return float(np.mean([_half_lag(image, 0, 1), _half_lag(image, 1, 0)]))
+    """The typical size of the marks: `half_lag` averaged over the two image axes."""
+    return float(np.mean([half_lag(image, 0, 1), half_lag(image, 1, 0)]))
 
 
 ACROSS_STEPS = ((1, 0), (0, 1), (1, 1), (1, -1), (2, 1), (1, 2), (2, -1), (1, -2))
 
 
 def _width_across(image: np.ndarray) -> float:
-    """The marks' width across them: `_half_lag` along eight directions of the pixel grid, the
+    """The marks' width across them: `half_lag` along eight directions of the pixel grid, the
     smallest (the strokes of a flat face run one way, so an axis can lie along them)."""
-    return min(_half_lag(image, dx, dy) for dx, dy in ACROSS_STEPS)
+    return min(half_lag(image, dx, dy) for dx, dy in ACROSS_STEPS)
 
 
 def _flat_plane(bpy, size: int = SIZE):
