@@ -17,7 +17,7 @@ import bpy
 
 from ..node_groups import PRESETS, CharcoalSettings
 from ..node_groups.paper_compositor import PaperSettings
-from .engine import backdrop, camera, colour, compat, form, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper
+from .engine import backdrop, camera, colour, compat, form, grain_turn, ground as charcoal_ground, material as charcoal_material, originals, output, paper as charcoal_paper
 from .engine.messages import CharcoalError, info, warn
 
 __all__ = ["usable_name", "CharcoalSettings", "PaperSettings", "add_paper", "remove_paper", "add_ground", "remove_ground", "paper_settings", "apply", "apply_each", "remove", "remove_all", "has_charcoal", "configure", "settings_of", "is_charcoal", "render", "check_output", "check_geometry", "CharcoalError", "PRESETS"]
@@ -161,6 +161,8 @@ def apply(objects=None, settings=None, *, preset=None, name=DEFAULT_NAME, scene=
         originals.record(obj)  # before the slots change; kept from the first apply on
         _assign(obj, mat)
         form.update(obj, chosen.simplify, chosen.simplify_iterations)
+    if chosen.grain_space == "object":  # the plane was laid from the first object: each other one turns into it
+        grain_turn.update(mat, meshes[0])
     message = colour.use_display_values(scene)
     if message:
         info(message)
@@ -187,6 +189,7 @@ def _take_off(obj) -> bool:
                 slot.material = None
         info(f"{obj.name!r}: no record of its materials from before Charcoal; its slots are left empty")
     form.remove(obj)
+    grain_turn.remove(obj)
     return True
 
 

@@ -55,6 +55,9 @@ TABLE_FADE_IN = 0.18  # the share of the frame over which the line comes in from
 SMOOTH_NORMAL_ATTRIBUTE = "charcoal_normal"
 # Faces the Charcoal Form modifier found flat (1; 0 curved, and where there is no modifier).
 FLAT_ATTRIBUTE = "charcoal_flat"
+# Each object's turn (Euler XYZ, radians; an object custom property) from its own axes to those of
+# the object its material's grain plane was laid from: none, (0, 0, 0), on that object itself.
+GRAIN_TURN_ATTRIBUTE = "charcoal_grain_turn"
 # Float AOVs (view-layer passes) the material writes, for compositing (the paper registers them).
 AOVS = ("charcoal_shade", "charcoal_enhanced", "charcoal_grain", "charcoal_tone", "charcoal_chalk")
 # A colour AOV for the sheet's contour: the view-space shading normal's x and y, and 1 / depth
@@ -183,7 +186,26 @@ def _object_scale(g: Graph):
     return g.add("ShaderNodeCombineXYZ", "Object Scale", **lengths)["Vector"]
 
 
-def _grain_position(g: Graph, space: str, object_scale=None):
+def _grain_turn(g: Graph):
+    """The object's turn into its material's grain plane (GRAIN_TURN_ATTRIBUTE).
+
+    One material has one grain plane: the view plane carried into the space of the object it was
+    laid from. Another object sharing it, turned unlike that one, saw its strokes through a plane
+    that was not its view: projected from aside, the straight strokes became the plane's sections
+    of its surface, rings round the point the projection met it (the eggs' "concentric ring
+    target", named by viewers of every round since session 19). Turned first into that object's
+    axes, each object is hatched as if from its own view when Charcoal was applied, and still on
+    its surface as it moves. An object without the property (0, 0, 0) is not turned."""
+    return g.add("ShaderNodeAttribute", "Grain Turn", {"attribute_type": "OBJECT",
+                                                        "attribute_name": GRAIN_TURN_ATTRIBUTE})["Vector"]
+
+
+def _turned_into_plane(g: Graph, vector, turn, name: str):
+    return g.add("ShaderNodeVectorRotate", name, {"rotation_type": "EULER_XYZ", "invert": False},
+                 Vector=vector, Rotation=turn)["Vector"]
+
+
+def _grain_position(g: Graph, space: str, object_scale=None, turn=None):
     if space == "uv":
         source = g.add("ShaderNodeUVMap", "Grain UV")["UV"]
     else:
@@ -191,6 +213,7 @@ def _grain_position(g: Graph, space: str, object_scale=None):
     if space == "object":
         source = g.add("ShaderNodeVectorMath", "Scaled Object Position", {"operation": "MULTIPLY"},
                        Vector=source, Vector_001=object_scale)["Vector"]
+        source = _turned_into_plane(g, source, turn, "Position In Plane Axes")
     # Rotation and scale are socket values: the object plane, the UV scale, or the driven frame size.
     return g.add("ShaderNodeMapping", MAPPING_NODE, {"vector_type": "POINT"}, "Grain Mapping (pixels)",
                  Vector=source, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
@@ -386,7 +409,7 @@ def _turned_per_object(g: Graph, position, form_normal):
                          Vector=form_normal, Angle=angle)["Vector"]
 
 
-def _form_normal(g: Graph, space: str, normal, object_scale=None):
+def _form_normal(g: Graph, space: str, normal, object_scale=None, turn=None):
     """The shading normal in the grain's plane (its x, y tell which way the outline runs):
     object grain, the object's normal through the grain plane's rotation and scale (so it stays
     on the surface as the camera moves, like the strokes); screen grain, the view's normal;
@@ -401,6 +424,7 @@ def _form_normal(g: Graph, space: str, normal, object_scale=None):
     # In the object's scaled coordinates (those the strokes are laid in) a normal goes by 1 / scale.
     local = g.add("ShaderNodeVectorMath", "Form Scaled Normal", {"operation": "DIVIDE"}, Vector=local,
                   Vector_001=object_scale)["Vector"]
+    local = _turned_into_plane(g, local, turn, "Form Normal In Plane Axes")
     return g.add("ShaderNodeMapping", FORM_PLANE_NODE, {"vector_type": "NORMAL"}, "Form Plane (the grain plane)",
                  Vector=local, Location=(0.0, 0.0, 0.0), Rotation=(0.0, 0.0, 0.0), Scale=(1.0, 1.0, 1.0))["Vector"]
 
@@ -519,8 +543,8 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
     geometry = g.add("ShaderNodeNewGeometry", "Geometry")
     normal = _shading_normal(g, geometry)
     shade = _reflected(g, _light_stage(g, light, geometry, normal))
-    object_scale = _object_scale(g) if space == "object" else None
-    position = _grain_position(g, space, object_scale)
+    object_scale, turn = (_object_scale(g), _grain_turn(g)) if space == "object" else (None, None)
+    position = _grain_position(g, space, object_scale, turn)
     table = table_weight = None
     if light == "shadow" and mode == "strokes":
         table, table_weight = _table_place(g, geometry), _table_weight(g)
@@ -534,7 +558,7 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
         enhanced = _wall(g, enhanced, beyond, wobble, geometry["Incoming"])
     lookup = {"Shade": shade, "Curve Shade": enhanced, "Grain Position": position}
     if mode == "strokes":
-        lookup["Grain Position"], form = _turned_per_object(g, position, _form_normal(g, space, normal, object_scale))
+        lookup["Grain Position"], form = _turned_per_object(g, position, _form_normal(g, space, normal, object_scale, turn))
         if form is not None:  # UV grain has no plane to turn in
             lookup["Form Normal"] = form
             lookup["Flat"] = g.add("ShaderNodeAttribute", "Flat Faces", {"attribute_type": "GEOMETRY",

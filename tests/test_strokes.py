@@ -365,6 +365,35 @@ def test_objects_scaled_unlike_the_first_get_strokes_of_the_same_shape(bpy_modul
     assert 1 / 1.5 <= _mark_width(left) / _mark_width(right[32:48]) <= 1.5, (_mark_width(left), _mark_width(right))
 
 
+@pytest.mark.parametrize("turn", [(0.0, 60.0, 0.0), (0.0, 60.0, 35.0)], ids=["spun", "spun-and-aslant"])
+def test_objects_turned_unlike_the_first_are_hatched_at_the_drawings_angle(bpy_module, tmp_path, turn):
+    """A shared material lays its grain in the view plane carried into the first object's space;
+    another object turned unlike it (spun on the view's axis, or also turned aslant) is hatched
+    at the drawing's angle too, as if it had been the first, not through the first one's plane
+    seen from aside (eggs turned every which way were hatched in rings round a point)."""
+    from charcoal.charcoal_addon import api
+    from charcoal.node_groups.charcoal_material import GRAIN_TURN_ATTRIBUTE
+
+    scene, first, _ = _flat_plane(bpy_module, size=160)
+    first.scale, first.location.x = (0.25, 0.5, 1.0), -2.6
+    # The view's axis is world Y: Euler XYZ (90, y, z) faces the camera, then spins by y about
+    # the view's axis and turns by z about the vertical.
+    bpy_module.ops.mesh.primitive_plane_add(size=20.0, location=(2.6, 0.0, 0.0),
+                                            rotation=[math.radians(90.0 + turn[0]), *map(math.radians, turn[1:])])
+    turned = bpy_module.context.active_object
+    turned.scale = (0.25, 0.5, 1.0)
+    bpy_module.context.view_layer.update()
+    api.apply([first, turned], **FLAT_TONE, direction_variety=0.0, size_variety=0.0, follow_form=0.0,
+              stroke_angle=45.0, stage="grain")
+    image = render(tmp_path, "both", scene)
+    left, right = (_stroke_direction(image[40:120, x:x + 60]) for x in (10, 90))
+    # Before each object turned into the first one's axes the turned plane's strokes lay 63
+    # degrees off the drawing's angle (spun) and 77 (spun and aslant).
+    assert _turn(left, 45.0) <= 15.0 and _turn(right, 45.0) <= 15.0, (left, right)
+    api.remove([first, turned])
+    assert GRAIN_TURN_ATTRIBUTE not in turned.keys() and GRAIN_TURN_ATTRIBUTE not in first.keys()
+
+
 def test_the_underlayer_greys_the_gaps_between_the_strokes_in_the_darks(lit_sphere, tmp_path):
     """Darks are built up, not stencilled: under the strokes a tone is laid where the tone is
     dark, so the gaps between strokes there are grey rather than bare paper (viewers: "sharp-edged
