@@ -473,7 +473,7 @@ def _octaves(g: Graph, octave):
 
 
 def _foreshortened(g: Graph, geometry):
-    """Octaves by which a ground's strokes are drawn finer where perspective stretches them.
+    """Octaves by which strokes on a plane are drawn finer where perspective stretches them.
 
     Object grain is laid in the view plane (an orthographic projection from the camera when the
     material was set), and the zoom keeps it to scale by depth alone; but off the view's axis a
@@ -481,23 +481,26 @@ def _foreshortened(g: Graph, geometry):
     A the camera's axis), so low in a low camera's frame its texels grew to blocks of 3-4 px
     ("blocky, stair-stepped, like compression artefacts" beside a cast shadow, two viewers of
     two). So the octave moves by log2(|N.A| / |N.V|), each floored at FORESHORTENED_MOST.
-    Only on a ground: a figure's curved surface turns both dots to 0 together at its rim."""
-    facing_ray = g.math("ABSOLUTE", g.add("ShaderNodeVectorMath", "Ground Facing Ray", {"operation": "DOT_PRODUCT"},
+    On a ground, and on a figure's faces the Charcoal Form modifier found flat (a user's own table
+    top or floor drawn in charcoal was stretched the same way); not on a curved surface, which
+    turns both dots to 0 together at its rim."""
+    facing_ray = g.math("ABSOLUTE", g.add("ShaderNodeVectorMath", "Aslant Facing Ray", {"operation": "DOT_PRODUCT"},
                                           Vector=geometry["Normal"], Vector_001=geometry["Incoming"])["Value"],
-                        name="Ground Facing Ray Abs")
-    in_view = g.add("ShaderNodeVectorTransform", "Ground Normal In View", {"vector_type": "NORMAL", "convert_from": "WORLD",
+                        name="Aslant Facing Ray Abs")
+    in_view = g.add("ShaderNodeVectorTransform", "Aslant Normal In View", {"vector_type": "NORMAL", "convert_from": "WORLD",
                                                                             "convert_to": "CAMERA"}, Vector=geometry["Normal"])
-    facing_axis = g.math("ABSOLUTE", g.add("ShaderNodeSeparateXYZ", "Ground Normal View Parts",
-                                           Vector=in_view["Vector"])["Z"], name="Ground Facing Axis")
-    stretch = g.math("DIVIDE", g.math("MAXIMUM", facing_axis, FORESHORTENED_MOST, name="Ground Axis Floor"),
-                     g.math("MAXIMUM", facing_ray, FORESHORTENED_MOST, name="Ground Ray Floor"), name="Ground Stretch")
-    return g.math("LOGARITHM", stretch, 2.0, name="Ground Octaves")
+    facing_axis = g.math("ABSOLUTE", g.add("ShaderNodeSeparateXYZ", "Aslant Normal View Parts",
+                                           Vector=in_view["Vector"])["Z"], name="Aslant Facing Axis")
+    stretch = g.math("DIVIDE", g.math("MAXIMUM", facing_axis, FORESHORTENED_MOST, name="Aslant Axis Floor"),
+                     g.math("MAXIMUM", facing_ray, FORESHORTENED_MOST, name="Aslant Ray Floor"), name="Aslant Stretch")
+    return g.math("LOGARITHM", stretch, 2.0, name="Aslant Octaves")
 
 
-def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = False, geometry=None):
+def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = False, geometry=None, flat=None):
     """The stroke texture at two octaves of the surface, and the Charcoal Strokes group.
     one_direction: no regions of the other direction (a ground's cast shadows, hatched one way);
-    with `geometry` (a ground's Geometry node), drawn to scale where perspective stretches it."""
+    with `geometry` (the Geometry node), drawn to scale where perspective stretches it: all over
+    (a ground), or by `flat` (a figure's flat faces, from the Charcoal Form modifier)."""
     stroke_position = enhance["Stroke Position"]
     regions = g.add("ShaderNodeTexNoise", NOISE_NODE, {"noise_dimensions": "3D"}, "Stroke Regions",
                     Vector=position, Scale=1.0 / REGION_PIXELS, Detail=0.0)["Color"]
@@ -505,7 +508,10 @@ def _strokes(g: Graph, space: str, enhance, position, one_direction: bool = Fals
     # Object grain follows the zoom; screen and UV grain keep one scale (only the regions' sizes).
     octave = g.math("ADD", _zoom_octave(g), size, name="Octave Here") if space == "object" else size
     if geometry is not None and space == "object":
-        octave = g.math("ADD", octave, _foreshortened(g, geometry), name="Octave On The Ground")
+        stretch = _foreshortened(g, geometry)
+        if flat is not None:
+            stretch = g.math("MULTIPLY", stretch, flat, name="Flat Face Octaves")
+        octave = g.math("ADD", octave, stretch, name="Octave Drawn To Scale")
     scale, blend = _octaves(g, octave)
     near_at = g.add("ShaderNodeVectorMath", "Near Position", {"operation": "SCALE"}, Vector=stroke_position,
                     Scale=scale)["Vector"]
@@ -572,8 +578,9 @@ def material_spec(settings: CharcoalSettings) -> GraphSpec:
                       "CET", Vector=enhance["Lookup"])
         grain, rubbed, smudge_shade = image["Color"], image["Color"], enhance["Enhanced Shade"]
     else:
-        strokes = _strokes(g, space, enhance, position, one_direction=light == "shadow",
-                           geometry=geometry if light == "shadow" else None)
+        ground = light == "shadow"
+        strokes = _strokes(g, space, enhance, position, one_direction=ground, geometry=geometry,
+                           flat=None if ground else lookup.get("Flat"))
         grain, rubbed, smudge_shade = strokes["Strokes"], strokes["Rubbed"], strokes["Smudge Shade"]
         if light != "shadow":  # a ground's open paper is not a light to chalk in
             _aov(g, "charcoal_chalk", strokes["Chalk"])

@@ -226,8 +226,14 @@ PRESETS = {
     # right through the shading", the other "smooth, glowing gradients that looked digital"); this
     # style and smudged, banded, against the smooth gamma: 6 to 1, 1 undecided, the four unchanged
     # scenes all undecided ("hand strokes carried into the lit areas", session 19).
+    # Its tone built from the strokes alone (no underlayer, unrubbed), as the light sketch's: single
+    # viewers' first-named tell, round after round, was "a smooth render gradient under the strokes,
+    # which sit on top instead of building the tone". Two-file pairs of all eight look-kit scenes
+    # with this style and toon so chose it 9 to 0, 23 undecided ("separate, sharp-edged strokes"
+    # against "smoothed into soft, blended tone, like a filter", session 24; in the first of two
+    # trials the smudged style was unrubbed too, in the second only without its underlayer).
     "lightly_shaded": CharcoalSettings(gamma=1.3, banding=0.75, levels=3, paper_light=0.8, tone_jitter=0.15,
-                                       hatching=0.4, smudge=0.25),  # missile, pig
+                                       hatching=0.4, smudge=0.0, underlayer=0.0),  # missile, pig
     # Tones rubbed in, strokes and tooth still visible through the smudge (bunny, Venus). Rubbed
     # 0.6 of the way: fully rubbed, spheres read as "smooth photographic gradients with speckle on
     # top"; at 0.6 the strokes along the form show through (it won a side-by-side, session 7).
@@ -238,6 +244,8 @@ PRESETS = {
     # charcoal", the broader "a soft airbrushed gradient" (session 15). Rubbed 0.4 of the way
     # against 0.6: 7 for, 6 against, 3 undecided, no pick at first glance (session 16).
     # Banded as lightly shaded is, softer (0.6 of the way, gamma 1.2), session 19.
+    # Its underlayer kept: without it, two-file pairs of its two look-kit scenes were undecided 4 of 4
+    # (session 24), and a flat rubbed tone was less even (blocks' spread 0.062 against 0.051).
     "smudged": CharcoalSettings(gamma=1.2, banding=0.6, levels=3, paper_light=0.8, tone_jitter=0.15, hatching=0.5,
                                 smudge=0.6, underlayer=0.45),
     # The academic drawing: charcoal for the shadows, white chalk for the lights, the mid tones
@@ -253,8 +261,11 @@ PRESETS = {
     # "graphite" first; crisp and on the tooth it scored 3.0 against 2.25 (session 12). Unrubbed
     # (smudge 0), two-file pairs of all eight look-kit scenes in this style chose the rubbed one 7
     # to 1, 8 undecided ("softer, grainier, powdery" against "crisper, higher-contrast", session 21).
-    "toon": CharcoalSettings(operator="step", levels=3, paper_light=1.0, hatching=0.3, smudge=0.3, tone_jitter=0.2,
-                             softness=0.08),  # section 6
+    # But unrubbed and with no underlayer either, its gourd was chosen by all four viewers who
+    # decided (of four; "separate, hatched strokes that follow the curve" against "smoother, almost
+    # airbrushed"; lightly shaded's pairs, session 24).
+    "toon": CharcoalSettings(operator="step", levels=3, paper_light=1.0, hatching=0.3, smudge=0.0, tone_jitter=0.2,
+                             softness=0.08, underlayer=0.0),  # section 6
 }
 
 

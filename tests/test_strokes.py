@@ -394,6 +394,34 @@ def test_objects_turned_unlike_the_first_are_hatched_at_the_drawings_angle(bpy_m
     assert GRAIN_TURN_ATTRIBUTE not in turned.keys() and GRAIN_TURN_ATTRIBUTE not in first.keys()
 
 
+def test_a_flat_figure_seen_off_the_cameras_axis_keeps_its_strokes_to_scale(bpy_module, tmp_path):
+    """A user's own table top in charcoal (a flat face, not the add-on's ground), seen along one
+    ray by a low camera looking straight at the spot and by one whose axis is 7.5 degrees higher:
+    off the axis the plane is stretched up the frame (by |N.V| / |N.A|), and its strokes with it,
+    unless they are drawn to scale as the ground's are."""
+    from bpy_extras.object_utils import world_to_camera_view
+    from mathutils import Vector
+
+    from charcoal.charcoal_addon import api
+
+    size = 192
+    scene, table, camera = _flat_plane(bpy_module, size=size)
+    table.rotation_euler, table.location = (0.0, 0.0, 0.0), (0.0, 0.0, -1.0)  # level, under the view
+    camera.location = (0.0, -9.0, 0.55)
+    spot = Vector((0.0, -3.4, -1.0))
+    heights = {}
+    for tilt in (8.0, 15.5):
+        camera.rotation_euler = (math.radians(90.0 - tilt), 0.0, 0.0)
+        bpy_module.context.view_layer.update()
+        api.apply([table], **FLAT_TONE, direction_variety=0.0, size_variety=0.0)  # laid from this view
+        image = render(tmp_path, f"tilt{tilt}", scene)
+        at = world_to_camera_view(scene, camera, spot)
+        row, column = round((1.0 - at.y) * size), round(at.x * size)
+        heights[tilt] = half_lag(image[row - 12:row + 13, column - 40:column + 41], 0, 1)
+    # Marks 2.25 and 1.22 px tall before flat faces were drawn to scale, 1.22 and 1.14 after.
+    assert heights[8.0] / heights[15.5] < 1.3, heights
+
+
 def test_the_underlayer_greys_the_gaps_between_the_strokes_in_the_darks(lit_sphere, tmp_path):
     """Darks are built up, not stencilled: under the strokes a tone is laid where the tone is
     dark, so the gaps between strokes there are grey rather than bare paper (viewers: "sharp-edged

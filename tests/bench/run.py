@@ -83,7 +83,11 @@ def bench_textures() -> list[dict]:
     return rows
 
 
-ROUNDS = 3  # material rows: charcoal and the Diffuse baseline measured alternately this often
+# Material rows: charcoal and the Diffuse baseline rendered back to back this many times; the row
+# is the median of the pairs' ratios. The fastest of three alternations each (until session 24)
+# let one lucky baseline render set a whole row: the paper's lookup, a material no change touched,
+# read 0.86 to 1.32 within one run while a 1M baseline ranged from 3.75 to 4.85 s.
+PAIRS = 7
 
 
 def _render_seconds(bpy, repeat=2) -> float:
@@ -93,6 +97,25 @@ def _render_seconds(bpy, repeat=2) -> float:
         bpy.ops.render.render(write_still=False)
         times.append(time.perf_counter() - start)
     return min(times)
+
+
+def paired_ratios(baseline, subject, pairs: int = PAIRS) -> dict:
+    """Each pair's subject / baseline seconds, measured back to back (the order alternating, so
+    neither side always renders first after a switch): a drift in the machine's speed over the
+    run hits both sides of a pair alike. The median ratio, the middle half's spread, and the
+    medians of each side's seconds."""
+    ratios, base, subj = [], [], []
+    for i in range(pairs):
+        if i % 2:
+            s, b = subject(), baseline()
+        else:
+            b, s = baseline(), subject()
+        base.append(b)
+        subj.append(s)
+        ratios.append(s / b)
+    low, mid, high = np.percentile(ratios, [25, 50, 75])
+    return {"ratio": float(mid), "spread": f"{low:.2f}-{high:.2f}", "seconds": float(np.median(subj)),
+            "baseline_seconds": float(np.median(base))}
 
 
 def _bench_scene(mesh: str):
@@ -156,11 +179,17 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
                 obj.data.materials.clear()
                 obj.data.materials.append(mat)
 
+        def timed(mat):
+            """One render of the objects in `mat` (switched to it first, as the other side is)."""
+            def render():
+                use(mat)
+                return _render_seconds(bpy, repeat=1)
+            return render
+
         use(diffuse)
         start = time.perf_counter()
         bpy.ops.render.render(write_still=False)
         diffuse_first = time.perf_counter() - start
-        diffuse_steady = _render_seconds(bpy)
         for light, mode in (("key", "strokes"), ("headlight", "strokes"), ("sun", "strokes"), ("scene", "strokes"),
                             ("sun", "paper")):
             charcoal = api.apply(objects, light=light, sun=sun.name, grain_mode=mode, simplify="off",
@@ -168,17 +197,11 @@ def bench_material(meshes=("small", "bunny", "sphere1m")) -> list[dict]:
             start = time.perf_counter()
             bpy.ops.render.render(write_still=False)
             first = time.perf_counter() - start
-            # Alternating rounds, the fastest of each: this machine's render times drift by
-            # +-20% at 69k triangles between runs, and drift hits both sides alike.
-            steady, base = _render_seconds(bpy), diffuse_steady
-            for _ in range(ROUNDS - 1):
-                use(diffuse)
-                base = min(base, _render_seconds(bpy))
-                use(charcoal)
-                steady = min(steady, _render_seconds(bpy))
             aim = "<= 1.15" if light == "scene" else "<= 1.1"
-            rows.append({"name": f"{mesh} {triangles // 1000}k tris, {mode} {light}", "seconds": steady,
-                         "baseline": "Diffuse BSDF", "baseline_seconds": base, "ratio": steady / base, "aim": aim})
+            measured = paired_ratios(timed(diffuse), timed(charcoal))
+            steady = measured["seconds"]
+            rows.append({"name": f"{mesh} {triangles // 1000}k tris, {mode} {light}", "baseline": "Diffuse BSDF",
+                         **measured, "aim": aim})
             if light == "headlight" and mode == "strokes":
                 rows.append({"name": f"{mesh} first render (shader compile)", "seconds": first,
                              "baseline": "Diffuse first render", "baseline_seconds": diffuse_first,
@@ -478,7 +501,8 @@ def print_table(rows: list[dict]) -> None:
     for r in rows:
         base = f"{r['baseline_seconds']:.4f}" if "baseline_seconds" in r else ""
         ratio = f"{r['ratio']:.2f}" if "ratio" in r else (f"{r['value']:.3f}" if "value" in r else "")
-        print(f"{r['name']:48} {r['seconds']:10.4f} {base:>11} {ratio:>7}  {r.get('aim', '')}")
+        spread = f"  (middle half {r['spread']})" if "spread" in r else ""
+        print(f"{r['name']:48} {r['seconds']:10.4f} {base:>11} {ratio:>7}  {r.get('aim', '')}{spread}")
 
 
 def main(argv=None) -> int:
