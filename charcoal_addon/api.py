@@ -96,7 +96,8 @@ def _resolve_grain_space(settings: CharcoalSettings, meshes, changes, scene) -> 
             warn(f"{', '.join(missing)} has no UV map: grain space falls back from 'uv' to 'object'")
             settings = settings.updated(grain_space="object")
     if settings.grain_space == "object" and not {"object_plane", "object_scale"} & set(changes):
-        # A shared material has one plane: the first object's (apply_each() for one each).
+        # A shared material has one plane, laid from the first object; the others turn into its
+        # axes (grain_turn, after they are assigned).
         bpy.context.view_layer.update()  # scripts may have moved things since the last update
         try:
             plane, scale = camera.object_grain_plane(scene, meshes[0])
