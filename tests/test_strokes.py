@@ -365,7 +365,7 @@ def test_objects_scaled_unlike_the_first_get_strokes_of_the_same_shape(bpy_modul
     assert 1 / 1.5 <= _mark_width(left) / _mark_width(right[32:48]) <= 1.5, (_mark_width(left), _mark_width(right))
 
 
-@pytest.mark.parametrize("turn", [(0.0, 60.0, 0.0), (0.0, 60.0, 35.0)], ids=["spun", "spun-and-aslant"])
+@pytest.mark.parametrize("turn", [(60.0, 0.0), (60.0, 35.0)], ids=["spun", "spun-and-aslant"])
 def test_objects_turned_unlike_the_first_are_hatched_at_the_drawings_angle(bpy_module, tmp_path, turn):
     """A shared material lays its grain in the view plane carried into the first object's space;
     another object turned unlike it (spun on the view's axis, or also turned aslant) is hatched
@@ -379,7 +379,7 @@ def test_objects_turned_unlike_the_first_are_hatched_at_the_drawings_angle(bpy_m
     # The view's axis is world Y: Euler XYZ (90, y, z) faces the camera, then spins by y about
     # the view's axis and turns by z about the vertical.
     bpy_module.ops.mesh.primitive_plane_add(size=20.0, location=(2.6, 0.0, 0.0),
-                                            rotation=[math.radians(90.0 + turn[0]), *map(math.radians, turn[1:])])
+                                            rotation=[math.radians(a) for a in (90.0, *turn)])
     turned = bpy_module.context.active_object
     turned.scale = (0.25, 0.5, 1.0)
     bpy_module.context.view_layer.update()

@@ -15,8 +15,6 @@ from mathutils import Quaternion
 
 from ...node_groups.charcoal_material import GRAIN_TURN_ATTRIBUTE
 
-REFERENCE_KEY = "charcoal_plane_axes"  # on the material: the world rotation (w, x, y, z) of the plane's object
-
 
 def _rotation(obj) -> Quaternion:
     return obj.matrix_world.to_quaternion()
@@ -27,14 +25,10 @@ def _users(material) -> list:
             and any(slot.material == material for slot in o.material_slots)]
 
 
-def update(material, reference=None) -> None:
-    """Each local mesh object that shows `material` gets its turn into the axes of `reference`
-    (the object the material's plane was just laid from; None: the one it was laid from before)."""
-    if reference is not None:
-        material[REFERENCE_KEY] = tuple(_rotation(reference))
-    if REFERENCE_KEY not in material.keys():
-        return  # not object grain, or laid before objects were turned: nothing to turn into
-    into = Quaternion(tuple(material[REFERENCE_KEY])).inverted()
+def update(material, reference) -> None:
+    """Each local mesh object that shows `material` gets its turn into the axes of `reference`,
+    the object the material's plane was just laid from (every apply lays it anew)."""
+    into = _rotation(reference).inverted()
     for obj in _users(material):
         turn = tuple((into @ _rotation(obj)).to_euler("XYZ"))
         if tuple(obj.get(GRAIN_TURN_ATTRIBUTE, ())) != turn:
