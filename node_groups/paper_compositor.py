@@ -19,10 +19,10 @@ from dataclasses import asdict
 from ..textures.sheet import SheetSpec, paper_colour, paper_type
 from .graph import Graph
 from .settings_table import PAPER, PAPER_NODE, socket_options, table_fields
-from .sheet_compositor import TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE, build_sheet, tiled
+from .sheet_compositor import HANDLING_IMAGE_NODE, TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE, build_sheet, tiled
 
 PAPER_GROUP = "Charcoal Paper"
-PAPER_VERSION = 22  # 22: matte darks (a line over the heaviest charcoal compressed towards 0.1, not black); 21: construction lines (an image the add-on draws, and their weight; faint on figures); 20: darks fill less of the tooth, chalk 0.6 on it; 19: a light passage less caught by the tooth (no dark specks); 18: the charcoal neutral on toned paper (black, not the paper's hue); 17: Lit Line (an input); 16: chalk all on the tooth (at most 0.6 of it, 70% opaque); 15: heavier lines broken more by the tooth; 14: an uneven sheet (its relief and light vary slowly); 13: heavy charcoal fills the tooth, the relief fades with the lightness squared; 12: lit lines drawn (LOST 0.5), passes 1 px off, less broken by the tooth, drier chalk; 11: chalk always broken by the tooth, lines lost in stretches and of varying width; 10: relief faded under charcoal; 9: contour from the material's pass, line pressure, drier chalk; 8: no contour on grounds or the background side; 2: Depth default from the table; 3: the sheet (tooth, colour, chalk); 4: Chalk Amount; 5: lines on the tooth; 6: line tooth 0.8; 7: tiles on the frame domain
+PAPER_VERSION = 23  # 23: the hand's marks (dust, swipes dragging the darks, eraser dabs); 22: matte darks (a line over the heaviest charcoal compressed towards 0.1, not black); 21: construction lines (an image the add-on draws, and their weight; faint on figures); 20: darks fill less of the tooth, chalk 0.6 on it; 19: a light passage less caught by the tooth (no dark specks); 18: the charcoal neutral on toned paper (black, not the paper's hue); 17: Lit Line (an input); 16: chalk all on the tooth (at most 0.6 of it, 70% opaque); 15: heavier lines broken more by the tooth; 14: an uneven sheet (its relief and light vary slowly); 13: heavy charcoal fills the tooth, the relief fades with the lightness squared; 12: lit lines drawn (LOST 0.5), passes 1 px off, less broken by the tooth, drier chalk; 11: chalk always broken by the tooth, lines lost in stretches and of varying width; 10: relief faded under charcoal; 9: contour from the material's pass, line pressure, drier chalk; 8: no contour on grounds or the background side; 2: Depth default from the table; 3: the sheet (tooth, colour, chalk); 4: Chalk Amount; 5: lines on the tooth; 6: line tooth 0.8; 7: tiles on the frame domain
 PAPER_IMAGE_NODE = "Paper"
 
 
@@ -107,13 +107,15 @@ class PaperSettings:
     def image_specs(self) -> dict:
         """Group image node name -> texture spec."""
         wobble = SheetSpec(self.paper_type, "wobble", self.coarseness, self.light_angle, self.tile, self.tile, self.sheet_seed)
+        handling = SheetSpec(self.paper_type, "handling", self.coarseness, self.light_angle, self.tile, self.tile,
+                             self.sheet_seed)
         specs = {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec()}
-        return {**specs, WOBBLE_IMAGE_NODE: wobble}
+        return {**specs, WOBBLE_IMAGE_NODE: wobble, HANDLING_IMAGE_NODE: handling}
 
     def socket_values(self) -> dict:
         colour = tuple(_srgb_to_linear(c) for c in paper_colour(self.colour)) + (1.0,)
         return {"Strength": self.strength, "Depth": self.relief_depth, "Tooth": self.tooth_share, "Chalk Amount": self.chalk_amount,
-                "Paper Colour": colour, "Construction": self.construction, **({"Edges": self.edge_weight, "Lit Line": self.lit_line} if self.edges else {})}
+                "Paper Colour": colour, "Construction": self.construction, "Handling": self.handling, **({"Edges": self.edge_weight, "Lit Line": self.lit_line} if self.edges else {})}
 
     def to_dict(self) -> dict:
         return asdict(self)

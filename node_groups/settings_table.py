@@ -307,6 +307,9 @@ PAPER = (
     Setting("construction", "float", 0.35, hard=(0.0, 1.0), node=PAPER_NODE, socket="Construction",
             flag="--construction", help="darkness of the construction lines: the straight lines that block each "
             "figure in, run past its corners and left faint (0: none)", section="Paper", label="Construction Lines"),
+    Setting("handling", "float", 1.0, hard=(0.0, 1.0), node=PAPER_NODE, socket="Handling", flag="--handling",
+            help="the marks of a hand on the sheet: charcoal dust, finger swipes that drag the darks out, eraser "
+            "dabs that lift them (0: a clean sheet)", section="Paper", label="Handling Marks"),
     Setting("passes", "bool", False, flag="--passes",
             help="register every stage pass (charcoal_shade, _enhanced, _grain, _tone) for compositing; off: only the "
             "passes the sheet reads (each pass costs render time)", section="Paper", label="Stage Passes"),

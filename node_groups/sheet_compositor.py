@@ -14,6 +14,9 @@ Per pixel of the rendered frame, in display values (the 'Standard' view transfor
              darks; the charcoal is black, not the paper's hue)
     out    = mix(frame, sheet, strength)
 
+Before the tooth, the hand's marks (`handled`) add to d: the dust, the finger swipes' smear and
+the darks they drag along, and the eraser's dabs that lift it.
+
 With h uniform, mean(h^p) = 1 / (p + 1) = d: the deposit keeps the drawing's mean tone, while a
 light passage (d small, p large) darkens only the peaks of the tooth and leaves its valleys
 white, and a dark one (p small) fills the valleys too. The same tooth runs through figure and
@@ -26,11 +29,15 @@ is even. strength 0 returns the frame as it came (a Mix at factor 0), bit for bi
 
 from __future__ import annotations
 
+import math
+
+from ..textures.handling import DRAG_ANGLE
 from .graph import Graph
 from .settings_table import PAPER, socket_options
 
 TOOTH_IMAGE_NODE = "Tooth"
 WOBBLE_IMAGE_NODE = "Wobble"
+HANDLING_IMAGE_NODE = "Handling"
 CONSTRUCTION_IMAGE_NODE = "Construction Lines"  # frame-sized, drawn by the add-on (textures/construction.py)
 ON_FIGURE = 0.3  # the share of a construction line's darkness left where it crosses a figure
 LOST_STRETCH = 0.25  # the share of the outline left out altogether, in stretches
@@ -61,6 +68,15 @@ FILLED = 0.3
 UNEVEN_RELIEF = 0.5  # how far the relief's depth strays from the sheet's depth (0.5: half to 1.5 of it)
 UNEVEN_LIGHT = 0.03  # how much darker the sheet is where it is least light
 MATTE_FLOOR, MATTE_KNEE = 0.1, 0.22  # the drawn lightness under MATTE_KNEE is compressed towards MATTE_FLOOR
+# The hand's marks, as darkness at full `Handling`: the dust's haze at most, a swipe's own smear
+# on bare paper, the share of the darks' charcoal a swipe carries out, and the share of the
+# charcoal an eraser dab lifts. The carried charcoal is the darks' trail along the drag,
+# sum r^k d(p - k DRAG_STEP) over 2^DRAG_DOUBLINGS steps (about 60 pixels), by doubling.
+# (A numpy mock-up on finished frames at these values won 14 of 16 two-file pairs, 2
+# undecided: "faint smudges and stray marks, which is what handling real charcoal leaves".)
+DUST, SWIPE_SMEAR, SWIPE_CARRY, ERASE = 0.035, 0.12, 0.8, 0.6
+SMEAR_BARE, SMEAR_GAIN = 0.8, 4.0  # a swipe's smear far from any charcoal; full from a mean darkness of 1 / GAIN
+DRAG_STEP, DRAG_DOUBLINGS, DRAG_DECAY = 2.0, 5, 0.91
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -103,6 +119,58 @@ def caught(g: Graph, amount, tooth_height, tooth, prefix: str):
     deposit = g.math("POWER", tooth_height, exponent, name=f"{prefix} Deposit", label="On the tooth")
     return g.math("MULTIPLY_ADD", tooth, g.math("SUBTRACT", deposit, amount, name=f"{prefix} Change"), amount,
                   name=f"{prefix} Caught")
+
+
+def drag_offsets() -> list:
+    """Each doubling's move of the trail, in whole pixels (x right, y up): whole, so that every
+    version's Translate moves it alike, whatever its interpolation."""
+    ux, uy = math.cos(math.radians(DRAG_ANGLE)), math.sin(math.radians(DRAG_ANGLE))
+    return [(round(DRAG_STEP * 2 ** n * ux), round(DRAG_STEP * 2 ** n * uy)) for n in range(DRAG_DOUBLINGS)]
+
+
+def handled(g: Graph, darkness, on_frame):
+    """The drawing's darkness with the hand's marks on it (textures/handling.py's tile): dust and
+    swipes smear grey on the sheet, a swipe over the darks carries their charcoal along the drag
+    (the trail less the darkness already there), and the eraser lifts a share of it all, the
+    larger the lighter the passage.
+    `Handling` 0 adds and lifts nothing."""
+    amount = g.input("Handling", description="The hand's marks on the sheet (0: a clean sheet)",
+                     **socket_options(PAPER, "Handling"))
+    marks = tiled_channels(g, HANDLING_IMAGE_NODE, "The hand's marks (tile)")
+    swipe, dust, eraser = (g.math("ADD", on_frame, marks[channel], name=f"{label} On Frame")
+                           for channel, label in (("Red", "Swipe"), ("Green", "Dust"), ("Blue", "Eraser")))
+    # Each doubling adds the trail so far, moved on by its own length and weighted by the decay
+    # over that length: after n of them, weights r^k for k < 2^n, each step DRAG_STEP pixels.
+    trail = darkness
+    for n, (dx, dy) in enumerate(drag_offsets()):
+        moved = g.add("CompositorNodeRGBToBW", f"Drag {n} Grey", Image=g.add(
+            "CompositorNodeTranslate", f"Drag {n}", {}, "Carried along the drag", Image=trail, X=float(dx),
+            Y=float(dy))["Image"])["Val"]
+        moved = g.math("ADD", on_frame, moved, name=f"Drag {n} On Frame")
+        trail = g.math("MULTIPLY_ADD", moved, DRAG_DECAY ** (2 ** n), trail, name=f"Trail {n}")
+    weights = (1.0 - DRAG_DECAY ** (2 ** DRAG_DOUBLINGS)) / (1.0 - DRAG_DECAY)
+    upstream = g.math("MULTIPLY", trail, 1.0 / weights, name="Upstream Darkness")
+    carried = g.math("MAXIMUM", g.math("SUBTRACT", upstream, darkness, name="Dragged Beyond"), 0.0, name="Dragged")
+    # The swipe carries where it is firm. Its own grey smear is the finger's charcoal: heaviest
+    # where it came from the drawing, SMEAR_BARE of that far from it. (At 0.3 the margins' smears
+    # all but went: two-file pairs chose the sheet with them at full weight 14 to 0, session 26.)
+    firm = g.math("MINIMUM", g.math("MULTIPLY", swipe, 1.5, name="Swipe Firmness"), 1.0, name="Swipe Firm")
+    dirty = g.math("MINIMUM", g.math("MULTIPLY", upstream, SMEAR_GAIN, name="Finger Charcoal"), 1.0, name="Finger Dirty")
+    smear = g.math("MULTIPLY", swipe, g.math("MULTIPLY_ADD", dirty, SWIPE_SMEAR * (1.0 - SMEAR_BARE),
+                                              SWIPE_SMEAR * SMEAR_BARE, name="Smear Share"), name="Smear")
+    smudge = g.math("MULTIPLY_ADD", dust, DUST, g.math("MULTIPLY_ADD", g.math("MULTIPLY", firm, carried, name="Carried"),
+                                                       SWIPE_CARRY, smear, name="Swipe Smudge"), name="Smudge")
+    smudge = g.math("MULTIPLY", smudge, amount, name="Smudge Here")
+    # Laid over the drawing as charcoal over charcoal (1 - (1 - d)(1 - s)), then lifted.
+    smudged = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("SUBTRACT", 1.0, darkness, name="Drawn Light"),
+                                             g.math("SUBTRACT", 1.0, smudge, name="Smudge Light"), name="Smudged Light"),
+                     name="Smudged")
+    # The eraser cleans light passages and hardly dents the heaviest charcoal (its share times the
+    # lightness left): dabs that lifted a dark shadow as much were pale spots, "white flecks" in it.
+    erased = g.math("MULTIPLY", g.math("MULTIPLY", eraser, ERASE, name="Erased Share"), amount, name="Erased Here")
+    lift = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", erased, g.math("SUBTRACT", 1.0, smudged, name="Handled Light"),
+                                          name="Erased Where Light"), name="Eraser Left")
+    return g.math("MULTIPLY", smudged, lift, name="Handled Darkness")
 
 
 def build_edges(g: Graph, tooth_height, tooth, on_frame, wobble):
@@ -238,7 +306,7 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
                                            name="Tooth On Frame"), 0.996, 0.002, name="Tooth Inside")
     relief_grey = g.math("ADD", on_frame, relief_grey, name="Relief On Frame")
     display = linear_to_srgb(g, clamp01(g, luminance, "Clamp Luminance"), "Frame")
-    darkness = g.math("SUBTRACT", 1.0, display, name="Darkness")
+    darkness = handled(g, g.math("SUBTRACT", 1.0, display, name="Darkness"), on_frame)
     # Pressed hard, charcoal fills the tooth: the darker the passage, the less of it the tooth
     # breaks up, so the strokes' own direction shows in the darks (viewers saw the darks as "a
     # uniform, directionless speckle fill").

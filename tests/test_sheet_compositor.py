@@ -23,8 +23,12 @@ def _lit_sphere(bpy, size=SIZE):
 
 def tooth_on_frame(settings, width, height):
     """The tooth tile where the compositor puts it: centred on the frame, row 0 at the top."""
-    tile = settings.tooth_spec().generate()
-    th, tw = tile.shape
+    return tile_on_frame(settings.tooth_spec().generate(), width, height)
+
+
+def tile_on_frame(tile, width, height):
+    """A tile where the compositor puts it: centred on the frame, row 0 at the top."""
+    th, tw = tile.shape[:2]
     rows = (np.arange(height) - height // 2 + th // 2) % th
     cols = (np.arange(width) - width // 2 + tw // 2) % tw
     return tile[rows[:, None], cols[None, :]][::-1]
@@ -330,3 +334,70 @@ def test_a_line_over_the_heaviest_charcoal_stays_matte(bpy_module, tmp_path):
     assert dark.mean() > 0.3
     assert drawn[shadow_rim][dark].std() > 0.01  # compressed, not clipped flat
     assert (without - drawn)[shadow_rim].mean() > 0.02  # the line still darkens the rim
+
+
+def _shifted(image, dx, dy):
+    """image moved dx pixels right and dy up (as the compositor's Translate), zero where it came in."""
+    out = np.zeros_like(image)
+    height, width = image.shape
+    rows, cols = slice(max(0, -dy), min(height, height - dy)), slice(max(0, dx), min(width, width + dx))
+    out[rows, cols] = image[max(0, dy):min(height, height + dy), max(0, -dx):min(width, width - dx)]
+    return out
+
+
+def _handled_lightness(darkness, marks, offsets):
+    """What the sheet's `handled` does to a frame's darkness (its docstring), in numpy."""
+    from charcoal.node_groups import sheet_compositor as sc
+
+    swipe, dust, eraser = marks[..., 0], marks[..., 1], marks[..., 2]
+    trail = darkness.copy()
+    for n, (dx, dy) in enumerate(offsets):
+        trail = trail + sc.DRAG_DECAY ** (2 ** n) * _shifted(trail, dx, dy)
+    weights = (1 - sc.DRAG_DECAY ** (2 ** sc.DRAG_DOUBLINGS)) / (1 - sc.DRAG_DECAY)
+    upstream = trail / weights
+    carried = np.minimum(1.5 * swipe, 1.0) * np.maximum(upstream - darkness, 0.0)
+    dirty = np.minimum(sc.SMEAR_GAIN * upstream, 1.0)
+    smear = sc.SWIPE_SMEAR * swipe * (sc.SMEAR_BARE + (1.0 - sc.SMEAR_BARE) * dirty)
+    smudge = sc.DUST * dust + smear + sc.SWIPE_CARRY * carried
+    smudged = 1.0 - (1.0 - darkness) * (1.0 - smudge)
+    return 1.0 - smudged * (1.0 - sc.ERASE * eraser * (1.0 - smudged)), sc.SWIPE_CARRY * carried
+
+
+@pytest.mark.parametrize("seed, shows", [(234, "carried"), (210, "erased")])
+def test_the_hands_marks_drag_the_darks_along_and_lift_them(bpy_module, tmp_path, seed, shows):
+    """Handling marks (textures/handling.py): swipes carry the darks' charcoal along the drag
+    (down and to the right), dust and swipes smear the sheet, the eraser lifts. The sheet's
+    lightness with them, over its lightness without, is what `handled` says, with the drag the
+    way it says and not the other way. Seeds whose tile puts a firm swipe across the sphere's
+    dark side and out past its outline (234), and an eraser dab over the dark side (210)."""
+    from charcoal.charcoal_addon import api
+    from charcoal.node_groups.sheet_compositor import HANDLING_IMAGE_NODE, MATTE_KNEE, drag_offsets
+
+    scene, _ = _lit_sphere(bpy_module)  # lit from the upper left: the dark side is the lower right
+    plain_sheet = dict(tooth=0.0, depth=0.0, edges=False, construction=0.0, seed=seed)
+    api.add_paper(scene, strength=0.0, **plain_sheet)
+    darkness = 1.0 - render(tmp_path, "frame", scene)  # the frame as it came (strength 0)
+    api.add_paper(scene, strength=1.0, handling=0.0, **plain_sheet)
+    clean = render(tmp_path, "clean", scene)
+    settings = api.add_paper(scene, handling=1.0)
+    handled = render(tmp_path, "handled", scene)
+
+    marks = tile_on_frame(settings.image_specs()[HANDLING_IMAGE_NODE].generate(), SIZE, SIZE)
+    lightness, carried = _handled_lightness(darkness, marks, drag_offsets())
+    flipped, _ = _handled_lightness(darkness, marks, [(-dx, -dy) for dx, dy in drag_offsets()])
+    # Above the matte knee every other part of the sheet multiplies both alike.
+    kept = (clean > MATTE_KNEE + 0.05) & (lightness > MATTE_KNEE + 0.05)
+    measured = handled[kept] / clean[kept]
+    expected = lightness[kept] / (1.0 - darkness[kept])
+    error = np.abs(measured - expected)
+    assert np.mean(error) < 0.01 and np.percentile(error, 99) < 0.05, (np.mean(error), np.percentile(error, 99))
+    if shows == "carried":
+        dragged = kept & (carried > 0.05) & (darkness < 0.1)  # charcoal carried out onto bare paper
+        assert dragged.sum() > 30
+        assert (clean - handled)[dragged].mean() > 0.05
+        wrong_way = np.abs(measured - flipped[kept] / (1.0 - darkness[kept]))
+        assert wrong_way[dragged[kept]].mean() > 3 * error[dragged[kept]].mean()
+    else:
+        erased = (marks[..., 2] > 0.5) & (darkness > 0.2) & (darkness < 0.8)
+        assert erased.sum() > 30
+        assert (handled - clean)[erased].mean() > 0.04  # lifted towards the paper (about 0.07)

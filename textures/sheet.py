@@ -12,6 +12,8 @@ parallel lines of laid paper) from which two tiles are made:
   offset copies in and out (the hand's wandering line) and lose it for a stretch.
 - ``relief``: the embossed height (its directional derivative), in [0, 1], which the compositor
   compresses near white as a shallow bump multiply.
+- ``handling``: the hand's marks on the sheet (dust, finger swipes, eraser dabs;
+  textures/handling.py), the same for every paper type.
 
 Both tile in both axes; row 0 is the bottom row (as the CET).
 """
@@ -24,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import validate
+from .handling import sheet_handling
 from .paper import paper_height
 from .spec_key import params_key
 
@@ -180,9 +183,12 @@ def _emboss(field, light_angle: float) -> np.ndarray:
     return (0.5 * (1.0 + np.clip(relief / scale, -1.0, 1.0))).astype(np.float32)
 
 
+LAYERS = ("relief", "height", "wobble", "handling")
+
+
 @dataclass(frozen=True)
 class SheetSpec:
-    """One tile of a paper type for the texture bank: its `layer` is 'relief', 'height' or 'wobble'."""
+    """One tile of a paper type for the texture bank: its `layer` is one of LAYERS."""
 
     paper_type: str = "medium"
     layer: str = "relief"
@@ -195,11 +201,11 @@ class SheetSpec:
 
     @property
     def channels(self) -> int:
-        return 4 if self.layer == "wobble" else 1
+        return 4 if self.layer in ("wobble", "handling") else 1
 
     def __post_init__(self):
-        if self.layer not in ("relief", "height", "wobble"):
-            raise ValueError(f"layer must be 'relief', 'height' or 'wobble', got {self.layer!r}")
+        if self.layer not in LAYERS:
+            raise ValueError(f"layer must be one of {', '.join(map(repr, LAYERS))}, got {self.layer!r}")
         width, height, spec, coarseness, seed = _check(self.width, self.height, self.paper_type, self.coarseness,
                                                        self.seed)
         for name, value in (("width", width), ("height", height), ("coarseness", float(coarseness)), ("seed", seed),
@@ -218,6 +224,8 @@ class SheetSpec:
     def generate(self) -> np.ndarray:
         if self.layer == "wobble":
             return sheet_wobble(self.width, self.height, self.seed)
+        if self.layer == "handling":
+            return sheet_handling(self.width, self.height, self.seed)
         if self.layer == "height":
             return sheet_tooth(self.width, self.height, self.paper_type, self.coarseness, self.seed, self.light_angle)
         return sheet_relief(self.width, self.height, self.paper_type, self.coarseness, self.light_angle, self.seed)

@@ -304,22 +304,24 @@ def bench_paper(repeat=5) -> list[dict]:
         while len(view_layer.aovs):
             view_layer.aovs.remove(view_layer.aovs[0])
 
-    times = {"alone": [], "paper": [], "edges": []}
+    times = {"alone": [], "paper": [], "clean": [], "edges": []}  # clean: the default, without the hand's marks
     for round_ in range(repeat + 1):  # the first round builds the shaders: not counted
         for state in times:
             if state == "alone":
                 without()
             else:
-                api.add_paper(scene, edges=state == "edges")
+                api.add_paper(scene, edges=state != "paper", handling=0.0 if state == "clean" else 1.0)
             start = time.perf_counter()
             bpy.ops.render.render(write_still=False)
             if round_:
                 times[state].append(time.perf_counter() - start)
-    alone, paper, edges = (min(times[k]) for k in ("alone", "paper", "edges"))
+    alone, paper, clean, edges = (min(times[k]) for k in ("alone", "paper", "clean", "edges"))
     return [{"name": "render + sheet (no edges), 1920x1080", "seconds": paper, "baseline": "render alone",
              "baseline_seconds": alone, "ratio": paper / alone, "extra_seconds": paper - alone},
             {"name": "render + sheet + edges (default), 1920x1080", "seconds": edges, "baseline": "render alone",
-             "baseline_seconds": alone, "ratio": edges / alone, "aim": "<= 1.25"}]
+             "baseline_seconds": alone, "ratio": edges / alone, "aim": "<= 1.25"},
+            {"name": "the hand's marks (default), 1920x1080", "seconds": edges, "baseline": "the same sheet without them",
+             "baseline_seconds": clean, "ratio": edges / clean}]
 
 
 def bench_construction(repeat=5) -> list[dict]:
