@@ -74,7 +74,10 @@ MATTE_FLOOR, MATTE_KNEE = 0.1, 0.22  # the drawn lightness under MATTE_KNEE is c
 # sum r^k d(p - k DRAG_STEP) over 2^DRAG_DOUBLINGS steps (about 60 pixels), by doubling.
 # (A numpy mock-up on finished frames at these values won 14 of 16 two-file pairs, 2
 # undecided: "faint smudges and stray marks, which is what handling real charcoal leaves".)
-DUST, SWIPE_SMEAR, SWIPE_CARRY, ERASE = 0.035, 0.12, 0.8, 0.6
+# (At SWIPE_SMEAR 0.2, with the eraser's lift times 1 - d^2, two-file pairs chose them over 0.12
+# and 1 - d 5 to 0, 11 undecided: "more visible smudges, like charcoal dust moved by a hand";
+# the dust at 0.06 as well was "soft grey blobs with no direction, like an airbrush", session 27.)
+DUST, SWIPE_SMEAR, SWIPE_CARRY, ERASE = 0.035, 0.2, 0.8, 0.6
 SMEAR_BARE, SMEAR_GAIN = 0.8, 4.0  # a swipe's smear far from any charcoal; full from a mean darkness of 1 / GAIN
 DRAG_STEP, DRAG_DOUBLINGS, DRAG_DECAY = 2.0, 5, 0.91
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
@@ -131,8 +134,8 @@ def drag_offsets() -> list:
 def handled(g: Graph, darkness, on_frame):
     """The drawing's darkness with the hand's marks on it (textures/handling.py's tile): dust and
     swipes smear grey on the sheet, a swipe over the darks carries their charcoal along the drag
-    (the trail less the darkness already there), and the eraser lifts a share of it all, the
-    larger the lighter the passage.
+    (the trail less the darkness already there), and the eraser lifts a share of it all, less
+    the heavier the passage.
     `Handling` 0 adds and lifts nothing."""
     amount = g.input("Handling", description="The hand's marks on the sheet (0: a clean sheet)",
                      **socket_options(PAPER, "Handling"))
@@ -165,11 +168,11 @@ def handled(g: Graph, darkness, on_frame):
     smudged = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("SUBTRACT", 1.0, darkness, name="Drawn Light"),
                                              g.math("SUBTRACT", 1.0, smudge, name="Smudge Light"), name="Smudged Light"),
                      name="Smudged")
-    # The eraser cleans light passages and hardly dents the heaviest charcoal (its share times the
-    # lightness left): dabs that lifted a dark shadow as much were pale spots, "white flecks" in it.
+    # The eraser cleans light and middle passages and hardly dents the heaviest charcoal (its share
+    # times 1 - d^2): dabs that lifted a dark shadow as much were pale spots, "white flecks" in it.
     erased = g.math("MULTIPLY", g.math("MULTIPLY", eraser, ERASE, name="Erased Share"), amount, name="Erased Here")
-    lift = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", erased, g.math("SUBTRACT", 1.0, smudged, name="Handled Light"),
-                                          name="Erased Where Light"), name="Eraser Left")
+    not_heavy = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", smudged, smudged, name="Handled Squared"), name="Not Heavy")
+    lift = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", erased, not_heavy, name="Erased Where Light"), name="Eraser Left")
     return g.math("MULTIPLY", smudged, lift, name="Handled Darkness")
 
 

@@ -360,7 +360,7 @@ def _handled_lightness(darkness, marks, offsets):
     smear = sc.SWIPE_SMEAR * swipe * (sc.SMEAR_BARE + (1.0 - sc.SMEAR_BARE) * dirty)
     smudge = sc.DUST * dust + smear + sc.SWIPE_CARRY * carried
     smudged = 1.0 - (1.0 - darkness) * (1.0 - smudge)
-    return 1.0 - smudged * (1.0 - sc.ERASE * eraser * (1.0 - smudged)), sc.SWIPE_CARRY * carried
+    return 1.0 - smudged * (1.0 - sc.ERASE * eraser * (1.0 - smudged ** 2)), sc.SWIPE_CARRY * carried
 
 
 @pytest.mark.parametrize("seed, shows", [(234, "carried"), (210, "erased")])
