@@ -80,6 +80,14 @@ MATTE_FLOOR, MATTE_KNEE = 0.1, 0.22  # the drawn lightness under MATTE_KNEE is c
 DUST, SWIPE_SMEAR, SWIPE_CARRY, ERASE = 0.035, 0.2, 0.8, 0.6
 SMEAR_BARE, SMEAR_GAIN = 0.8, 4.0  # a swipe's smear far from any charcoal; full from a mean darkness of 1 / GAIN
 DRAG_STEP, DRAG_DOUBLINGS, DRAG_DECAY = 2.0, 5, 0.91
+# A finger leaves a film of charcoal on the tooth's peaks and skips its valleys: the smudge's
+# darkness times clamp((h - SMEAR_PEAKS_FROM) / SMEAR_PEAKS_SPAN, 0, 1), over that ramp's mean
+# (the same mean tone; h is uniform), for SMEAR_ON_PEAKS of it at the default `Tooth` (less below).
+# (The sheet's own catch leaves a light passage smooth, LIGHT_TOUCH, and smears laid so were
+# "Gaussian-blurred stamps: real charcoal smudges pick up the paper's tooth", session 27.)
+# Half of it, over a wide ramp: all of it over 0.3-0.7 was grainy "like real charcoal dust" in
+# two-file pairs (16 to 0) yet, one at a time, "faint letter-like marks, a ghost watermark".
+SMEAR_PEAKS_FROM, SMEAR_PEAKS_SPAN, SMEAR_ON_PEAKS, SMEAR_FULL_TOOTH = 0.25, 0.5, 0.5, 0.6
 EPSILON = 1e-7  # with h <= 0.998, h^(1/EPSILON) is 0: white paper and no chalk deposit nothing
 
 
@@ -131,7 +139,21 @@ def drag_offsets() -> list:
     return [(round(DRAG_STEP * 2 ** n * ux), round(DRAG_STEP * 2 ** n * uy)) for n in range(DRAG_DOUBLINGS)]
 
 
-def handled(g: Graph, darkness, on_frame):
+def smear_on_peaks(g: Graph, smudge, tooth_height, tooth):
+    """The smudge's darkness, SMEAR_ON_PEAKS of it laid on the tooth's peaks: the same on average."""
+    ramp = clamp01(g, g.math("MULTIPLY_ADD", tooth_height, 1.0 / SMEAR_PEAKS_SPAN, -SMEAR_PEAKS_FROM / SMEAR_PEAKS_SPAN,
+                             name="Smear Peak Ramp"), "Smear Peaks")
+    mean = 1.0 - SMEAR_PEAKS_FROM - 0.5 * SMEAR_PEAKS_SPAN
+    textured = g.math("MULTIPLY", g.math("MINIMUM", g.math("MULTIPLY", tooth, 1.0 / SMEAR_FULL_TOOTH,
+                                                          name="Smear Tooth Share"), 1.0, name="Smear Tooth"),
+                      SMEAR_ON_PEAKS, name="Smear On Peaks Share")
+    # 1 + share x (ramp / mean - 1): 1 (an even film) on a sheet with no tooth.
+    gain = g.math("MULTIPLY_ADD", textured, g.math("MULTIPLY_ADD", ramp, 1.0 / mean, -1.0, name="Smear Peak Gain"), 1.0,
+                  name="Smear Gain")
+    return g.math("MINIMUM", g.math("MULTIPLY", smudge, gain, name="Smudge On Peaks"), 1.0, name="Smudge On Tooth")
+
+
+def handled(g: Graph, darkness, on_frame, tooth_height, tooth):
     """The drawing's darkness with the hand's marks on it (textures/handling.py's tile): dust and
     swipes smear grey on the sheet, a swipe over the darks carries their charcoal along the drag
     (the trail less the darkness already there), and the eraser lifts a share of it all, less
@@ -163,7 +185,7 @@ def handled(g: Graph, darkness, on_frame):
                                               SWIPE_SMEAR * SMEAR_BARE, name="Smear Share"), name="Smear")
     smudge = g.math("MULTIPLY_ADD", dust, DUST, g.math("MULTIPLY_ADD", g.math("MULTIPLY", firm, carried, name="Carried"),
                                                        SWIPE_CARRY, smear, name="Swipe Smudge"), name="Smudge")
-    smudge = g.math("MULTIPLY", smudge, amount, name="Smudge Here")
+    smudge = smear_on_peaks(g, g.math("MULTIPLY", smudge, amount, name="Smudge Here"), tooth_height, tooth)
     # Laid over the drawing as charcoal over charcoal (1 - (1 - d)(1 - s)), then lifted.
     smudged = g.math("SUBTRACT", 1.0, g.math("MULTIPLY", g.math("SUBTRACT", 1.0, darkness, name="Drawn Light"),
                                              g.math("SUBTRACT", 1.0, smudge, name="Smudge Light"), name="Smudged Light"),
@@ -309,7 +331,7 @@ def build_sheet(g: Graph, image, strength, depth, relief_grey, edges: bool = Fal
                                            name="Tooth On Frame"), 0.996, 0.002, name="Tooth Inside")
     relief_grey = g.math("ADD", on_frame, relief_grey, name="Relief On Frame")
     display = linear_to_srgb(g, clamp01(g, luminance, "Clamp Luminance"), "Frame")
-    darkness = handled(g, g.math("SUBTRACT", 1.0, display, name="Darkness"), on_frame)
+    darkness = handled(g, g.math("SUBTRACT", 1.0, display, name="Darkness"), on_frame, height, tooth)
     # Pressed hard, charcoal fills the tooth: the darker the passage, the less of it the tooth
     # breaks up, so the strokes' own direction shows in the darks (viewers saw the darks as "a
     # uniform, directionless speckle fill").

@@ -22,7 +22,8 @@ def test_register_builds_the_bank_in_a_user_folder(bpy_module, tmp_path):
     try:
         bank = texture_cache.ensure_bank()
         wanted = {spec.name for spec in texture_cache.installed_specs()}
-        assert len(wanted) == 15 + 4 and wanted <= set(bank.entries)  # the paper's bank, strokes, sheet
+        # the paper's bank (15), the strokes, and the sheet's tiles: relief, tooth, wobble, the hand's marks
+        assert len(wanted) == 15 + 5 and wanted <= set(bank.entries)
         assert all(bank.path(name).is_file() for name in bank.entries)
         # Not inside the add-on's own folder: that is wiped on upgrade and may be read-only.
         assert ROOT not in bank.folder.parents

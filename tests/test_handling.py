@@ -59,14 +59,21 @@ def test_swipes_run_along_the_drag_and_the_eraser_across_it(marks):
     assert _lagged(eraser, 10, DRAG_ANGLE + 90.0) > 1.8 * _lagged(eraser, 10, DRAG_ANGLE)
 
 
-def test_a_swipe_comes_down_firm_and_trails_off_along_the_drag(marks):
-    """From where a finger pressed hardest, the swipe goes on along the drag, not back."""
-    swipes = marks[..., 0]
-    firm = swipes > 0.6
-    assert firm.sum() > 100
-    ahead = (_moved(swipes, 30, DRAG_ANGLE)[firm] > 0.05).mean()
-    behind = (_moved(swipes, 30, DRAG_ANGLE + 180.0)[firm] > 0.05).mean()
-    assert ahead > 0.3 and ahead > 2.5 * behind, (ahead, behind)
+@pytest.mark.parametrize("seed", range(6))
+def test_a_swipe_comes_down_firm_and_trails_off_along_the_drag(seed):
+    """Where the finger came down the swipe rises at once; along the drag it fades out slowly,
+    whatever its own fade: its strongest point lies in the first third of its length, and it
+    keeps a tenth of that over at least a third more."""
+    from charcoal.textures.handling import _lay
+
+    field, length = np.zeros((256, 256)), 150.0
+    _lay(field, np.random.default_rng(seed), (128, 128), 0.0, length, 20.0, streaks=False, hard=False)
+    along = field.max(axis=0)  # the drag runs along x: the strongest across each column
+    touched = np.flatnonzero(along > 0.01)
+    start, peak = touched[0], int(np.argmax(along))
+    assert abs(start - (128 - length / 2)) < 4 and touched[-1] < 128 + length / 2 + 4
+    assert peak - start < length / 3, (start, peak)
+    assert np.flatnonzero(along > 0.1 * along.max())[-1] - peak > length / 3
 
 
 def test_the_marks_are_a_layer_of_the_sheet_in_the_bank():

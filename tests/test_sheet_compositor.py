@@ -363,13 +363,14 @@ def _handled_lightness(darkness, marks, offsets):
     return 1.0 - smudged * (1.0 - sc.ERASE * eraser * (1.0 - smudged ** 2)), sc.SWIPE_CARRY * carried
 
 
-@pytest.mark.parametrize("seed, shows", [(234, "carried"), (210, "erased")])
+@pytest.mark.parametrize("seed, shows", [(58, "carried"), (106, "erased")])
 def test_the_hands_marks_drag_the_darks_along_and_lift_them(bpy_module, tmp_path, seed, shows):
     """Handling marks (textures/handling.py): swipes carry the darks' charcoal along the drag
     (down and to the right), dust and swipes smear the sheet, the eraser lifts. The sheet's
     lightness with them, over its lightness without, is what `handled` says, with the drag the
     way it says and not the other way. Seeds whose tile puts a firm swipe across the sphere's
-    dark side and out past its outline (234), and an eraser dab over the dark side (210)."""
+    dark side and out past its outline (58), and an eraser dab over the dark side (106). On a
+    sheet with no tooth (the smear's film even), so that every other part of it is plain."""
     from charcoal.charcoal_addon import api
     from charcoal.node_groups.sheet_compositor import HANDLING_IMAGE_NODE, MATTE_KNEE, drag_offsets
 
@@ -401,3 +402,29 @@ def test_the_hands_marks_drag_the_darks_along_and_lift_them(bpy_module, tmp_path
         erased = (marks[..., 2] > 0.5) & (darkness > 0.2) & (darkness < 0.8)
         assert erased.sum() > 30
         assert (handled - clean)[erased].mean() > 0.04  # lifted towards the paper (about 0.07)
+
+
+def test_a_smear_lies_on_the_tooths_peaks(bpy_module, tmp_path):
+    """A finger's smear on bare paper is a film on the tooth's peaks (darker where the tooth is
+    high), not an even grey; on a sheet with no tooth it is even. Seed 10: swipes over the
+    background."""
+    from charcoal.charcoal_addon import api
+    from charcoal.node_groups.sheet_compositor import HANDLING_IMAGE_NODE
+
+    scene, _ = _lit_sphere(bpy_module)
+    api.add_paper(scene, strength=0.0, depth=0.0, edges=False, construction=0.0, seed=10)
+    bare = render(tmp_path, "frame", scene) > 0.98
+    results = {}
+    for tooth in (0.0, 0.6):
+        settings = api.add_paper(scene, strength=1.0, tooth=tooth, depth=0.0, edges=False, construction=0.0, seed=10)
+        results[tooth] = 1.0 - render(tmp_path, f"tooth_{tooth}", scene)
+    marks = tile_on_frame(settings.image_specs()[HANDLING_IMAGE_NODE].generate(), SIZE, SIZE)
+    height = tooth_on_frame(settings, SIZE, SIZE)
+    smeared = bare & (marks[..., 0] > 0.3) & (marks[..., 2] < 0.05)
+    assert smeared.sum() > 200
+    even, on_peaks = results[0.0][smeared], results[0.6][smeared]
+    assert even.mean() > 0.03  # the smear is there at all
+    # Measured: correlations -0.10 and 0.83, spreads 0.019 and 0.077.
+    assert abs(np.corrcoef(even, height[smeared])[0, 1]) < 0.2
+    assert np.corrcoef(on_peaks, height[smeared])[0, 1] > 0.4
+    assert on_peaks.std() > 2.0 * even.std()

@@ -36,7 +36,14 @@ SWIPE_SPREAD = 18.0  # degrees: each swipe's angle strays about this much from D
 SWIPE_BEND = 0.12  # the arc's bulge, as a share of the swipe's length (a normal deviate's spread)
 SWIPES_PER_MEGAPIXEL = 36  # about 12 over a 640 x 480 frame (the count two viewers chose, session 26)
 ERASURES_PER_MEGAPIXEL = 16
-SWIPE_LENGTH, SWIPE_WIDTH = (50.0, 160.0), (10.0, 28.0)  # pixels
+# Pixels; lengths spread evenly in log (more short dabs of a finger than long drags). Swipes all of
+# one size, shape and fade were "faint grey swooshes at the margins that look stamped", "generated
+# from one template" (session 27): so each has its own length, its own fade along the drag (a
+# finger lifting early or late, SWIPE_FADE) and an edge that wavers (SWIPE_RAGGED of its width).
+SWIPE_LENGTH, SWIPE_WIDTH = (40.0, 180.0), (10.0, 28.0)
+SWIPE_FADE = (0.7, 2.2)  # the exponent of its fade along the drag, (1 - t)^fade
+SWIPE_RAGGED = 0.35
+SWIPE_STREAKS = (0.05, 0.2)  # the streaks' contrast along a swipe (the finger's ridges)
 # Dabs, not swathes: a swathe 40-120 pixels long crossing a figure and the paper beside it was
 # "a straight, pale band, like a mask seam, not an eraser mark" to both viewers of session 26.
 ERASER_LENGTH, ERASER_WIDTH = (18.0, 45.0), (8.0, 16.0)
@@ -62,15 +69,18 @@ def _lay(field, rng, centre, angle, length, width, streaks: bool, hard: bool) ->
     if hard:  # an eraser's dab: an elongated oval, even inside, its edge soft over a third of it
         oval = (2.0 * along - 1.0) ** 2 + (2.0 * across) ** 2
         profile = np.clip((1.0 - oval) * 3.0, 0.0, 1.0)
-    else:  # a finger: down firmly, then trailing off; soft across
-        profile = np.where(inside, (1.0 - t) ** 1.5 * np.clip(t * 8.0, 0.0, 1.0), 0.0) * np.exp(
-            -0.5 * (across / 0.45) ** 2)
+    else:  # a finger: down firmly, then trailing off; soft across, its edge wavering along it
+        waver = np.interp(t, np.linspace(0.0, 1.0, 7), rng.uniform(-1.0, 1.0, 7))
+        spread = 0.45 * (1.0 + SWIPE_RAGGED * waver)
+        profile = np.where(inside, (1.0 - t) ** rng.uniform(*SWIPE_FADE) * np.clip(t * 8.0, 0.0, 1.0), 0.0) * np.exp(
+            -0.5 * (across / spread) ** 2)
     if streaks:
         # Streaks along the drag: a noise of the across coordinate only, smoothed over a pixel or so.
         lanes = np.convolve(rng.standard_normal(int(8 * width) + 9), np.hanning(5) / np.hanning(5).sum(), "same")
         lanes = (lanes - lanes.mean()) / (lanes.std() or 1.0)
         index = np.clip(np.round((across + 4.0) * width).astype(int), 0, lanes.size - 1)
-        profile = profile * np.clip(0.7 + rng.uniform(0.15, 0.45) * lanes[index], 0.0, 1.3)
+        # Faint: the compositor lays the swipe on the tooth's peaks, which gives it its grain.
+        profile = profile * np.clip(0.8 + rng.uniform(*SWIPE_STREAKS) * lanes[index], 0.0, 1.3)
     profile = np.where(inside, np.clip(profile * rng.uniform(0.5, 1.0), 0.0, 1.0), 0.0)
     block = field[np.ix_(rows, cols)]
     field[np.ix_(rows, cols)] = np.maximum(block, profile)
@@ -87,7 +97,8 @@ def sheet_handling(width: int = 1024, height: int = 1024, seed: int = 0) -> np.n
     swipes = np.zeros((height, width))
     for _ in range(_count(SWIPES_PER_MEGAPIXEL, width, height, rng)):
         _lay(swipes, rng, (rng.uniform(0, width), rng.uniform(0, height)),
-                DRAG_ANGLE + rng.normal(0.0, SWIPE_SPREAD), rng.uniform(*SWIPE_LENGTH), rng.uniform(*SWIPE_WIDTH),
+                DRAG_ANGLE + rng.normal(0.0, SWIPE_SPREAD), math.exp(rng.uniform(*np.log(SWIPE_LENGTH))),
+                rng.uniform(*SWIPE_WIDTH),
                 streaks=True, hard=False)
     eraser = np.zeros((height, width))
     for _ in range(_count(ERASURES_PER_MEGAPIXEL, width, height, rng)):
