@@ -106,9 +106,10 @@ class PaperSettings:
 
     def image_specs(self) -> dict:
         """Group image node name -> texture spec."""
-        wobble = SheetSpec(self.paper_type, "wobble", self.coarseness, self.light_angle, self.tile, self.tile, self.sheet_seed)
-        handling = SheetSpec(self.paper_type, "handling", self.coarseness, self.light_angle, self.tile, self.tile,
-                             self.sheet_seed)
+        # The slow noises and the hand's marks are the same on every paper type: keyed by the tile
+        # and seed only, so another paper type, coarseness or light reuses them from the bank.
+        wobble, handling = (SheetSpec(layer=layer, width=self.tile, height=self.tile, seed=self.sheet_seed)
+                            for layer in ("wobble", "handling"))
         specs = {PAPER_IMAGE_NODE: self.texture_spec(), TOOTH_IMAGE_NODE: self.tooth_spec()}
         return {**specs, WOBBLE_IMAGE_NODE: wobble, HANDLING_IMAGE_NODE: handling}
 

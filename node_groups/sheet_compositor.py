@@ -72,7 +72,7 @@ MATTE_FLOOR, MATTE_KNEE = 0.1, 0.22  # the drawn lightness under MATTE_KNEE is c
 # on bare paper, the share of the darks' charcoal a swipe carries out, and the share of the
 # charcoal an eraser dab lifts. The carried charcoal is the darks' trail along the drag,
 # sum r^k d(p - k DRAG_STEP) over 2^DRAG_DOUBLINGS steps (about 60 pixels), by doubling.
-# (A numpy mock-up on finished frames at these values won 14 of 16 two-file pairs, 2
+# (A numpy mock-up on finished frames at the first values won 14 of 16 two-file pairs, 2
 # undecided: "faint smudges and stray marks, which is what handling real charcoal leaves".)
 # (At SWIPE_SMEAR 0.2, with the eraser's lift times 1 - d^2, two-file pairs chose them over 0.12
 # and 1 - d 5 to 0, 11 undecided: "more visible smudges, like charcoal dust moved by a hand";

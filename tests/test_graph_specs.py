@@ -178,3 +178,17 @@ def test_each_scene_lays_its_wall_in_its_own_place():
     assert values[("Wall Tone", "Value_001")] == pytest.approx(0.6 * (1 - WALL_DEPTH * 0.8))
     assert values[("Wall Weight", "Value_001")] == 0.8
     assert ("Wall Place", "X") not in CharcoalSettings(wall=0.8).socket_values()  # a figure's: no wall
+
+
+def test_the_sheets_paper_free_tiles_are_shared_by_every_paper_type():
+    """The slow noises and the hand's marks do not depend on the paper type, its coarseness or
+    its light: one bank entry each per tile and seed, not one per paper type."""
+    from charcoal.node_groups.paper_compositor import PaperSettings
+    from charcoal.node_groups.sheet_compositor import HANDLING_IMAGE_NODE, TOOTH_IMAGE_NODE, WOBBLE_IMAGE_NODE
+
+    medium = PaperSettings(seed=7).image_specs()
+    rough = PaperSettings(seed=7, paper_type="rough", coarseness=3.0, light_angle=90.0).image_specs()
+    for node in (WOBBLE_IMAGE_NODE, HANDLING_IMAGE_NODE):
+        assert medium[node].name == rough[node].name
+    assert medium[TOOTH_IMAGE_NODE].name != rough[TOOTH_IMAGE_NODE].name
+    assert PaperSettings(seed=8).image_specs()[HANDLING_IMAGE_NODE].name != medium[HANDLING_IMAGE_NODE].name
